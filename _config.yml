@@ -48,6 +48,11 @@ sphinx:
     # inline script, added twice, gives every page the error "Identifier
     # 'THEBE_JS_URL' has already been declared"), plus sphinxcontrib.bibtex for
     # the references and report_bibstyle (book/_ext, see local_extensions above).
+    # The API reference (book/api.md) adds autodoc, napoleon (gearlib's docstrings
+    # are numpydoc style) and viewcode (highlighted source pages, no network). They
+    # are listed here, not under `sphinx: extra_extensions`: Jupyter Book 1 applies
+    # extra_extensions to its default list, which this explicit list then replaces
+    # (jupyter_book/config.py), so extra_extensions would be silently dropped.
     extensions:
       - sphinx_togglebutton
       - sphinx_copybutton
@@ -59,7 +64,24 @@ sphinx:
       - sphinx_book_theme
       - sphinxcontrib.bibtex
       - report_bibstyle
+      - sphinx.ext.autodoc
+      - sphinx.ext.napoleon
+      - sphinx.ext.viewcode
     bibtex_default_style: report  # labels are the report's reference numbers
+    # API reference (book/api.md).
+    napoleon_numpy_docstring: true
+    napoleon_google_docstring: false     # numpydoc only: no stray "Args:" parsing
+    napoleon_use_ivar: true              # Attributes sections as :ivar: fields, not a second
+                                         # description of each dataclass field (duplicate-object warnings)
+    autodoc_member_order: bysource       # the order of the source, which follows the report
+    autodoc_typehints: description       # hints under Parameters/Returns, the signature stays readable
+    autodoc_typehints_description_target: documented  # only fill in what the docstring names: no
+                                         # second, type-only Parameters list after the numpydoc one
+    autodoc_preserve_defaults: true      # defaults as written, np.radians(20.0), not np.float64(0.349...)
+                                         # (not for a dataclass's generated __init__: no source)
+    autodoc_default_options:             # a key turns its flag on whatever its value: list only
+      members: true                      # those wanted (no undoc-members: only what gearlib
+                                         # documents; no show-inheritance: "Bases: object" everywhere)
     # Offline HTML: the JavaScript is vendored from npm into _vendor/ (make vendor).
     # The folder must not be called _static: Jupyter Book would add every .js in it
     # to every page. book/_js holds the book's own script (committed).

@@ -15,3 +15,4 @@ chapters:
   - file: book/notation
   - file: book/errata
   - file: book/bibliography
+  - file: book/api

@@ -32,8 +32,8 @@ implementations of the two editions (the standard's text itself was not
 available); the two numberings differ by a constant 2, and the formulas
 and the nine coefficients agree among those implementations.
 
-Units
------
+Stiffness units
+---------------
 The standard's stiffness unit is N/(mm um): force per micrometre of
 deflection per millimetre of face width.  The functions here return that
 unit, because that is how the standard's numbers (and the "c' ~ 14,

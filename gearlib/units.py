@@ -7,23 +7,23 @@ with its unit (``"25.4 mm"``, ``"20 deg"``), which pint parses.
 
 Unit systems for bare numbers
 -----------------------------
-=================  ======================  =====================
-quantity           ``units = "US"``        ``units = "SI"``
-=================  ======================  =====================
-length             in                      m
-force              lbf                     N
-torque             lbf in                  N m
-torsional stiff.   lbf in/rad              N m/rad
-viscosity          reyn (lbf s/in^2)       Pa s
-press.-visc. coef. 1/psi                   1/Pa
-stress, modulus    psi                     Pa
-density            lb/in^3                 kg/m^3
-mass inertia       lbf in s^2              kg m^2
-speed of rotation  rpm                     rpm
-angle              deg                     deg
-module             mm                      mm
-diametral pitch    1/in                    1/in
-=================  ======================  =====================
+==================  ======================  =====================
+quantity            ``units = "US"``        ``units = "SI"``
+==================  ======================  =====================
+length              in                      m
+force               lbf                     N
+torque              lbf in                  N m
+torsional stiff.    lbf in/rad              N m/rad
+viscosity           reyn (lbf s/in^2)       Pa s
+press.-visc. coef.  1/psi                   1/Pa
+stress, modulus     psi                     Pa
+density             lb/in^3                 kg/m^3
+mass inertia        lbf in s^2              kg m^2
+speed of rotation   rpm                     rpm
+angle               deg                     deg
+module              mm                      mm
+diametral pitch     1/in                    1/in
+==================  ======================  =====================
 
 Angles, module and diametral pitch keep their customary units in both
 systems: nobody writes a 3 m module or a 0.349 rad pressure angle.
