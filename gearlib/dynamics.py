@@ -730,10 +730,25 @@ def _static_state(system: GearSystem) -> np.ndarray:
     return np.concatenate([y, np.zeros(3), [1.0]])
 
 
+def _solve_or_least_squares(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """``a x = b``; the minimum-norm least-squares ``x`` when ``a`` is singular.
+
+    ``a`` is the period map's Jacobian minus the identity.  It is singular
+    when a Floquet multiplier is exactly 1: with no damping at all, for
+    example, when the teeth stay apart for a whole period and the free
+    relative rotation is neutral.  Newton then takes the least-squares step,
+    and the convergence test and its warning decide the outcome.
+    """
+    try:
+        return np.linalg.solve(a, b)
+    except np.linalg.LinAlgError:
+        return np.linalg.lstsq(a, b, rcond=None)[0]
+
+
 def _affine_fixed_point(jac: np.ndarray) -> np.ndarray:
     """Fixed point of the affine period map z -> jac z (z[6] = 1)."""
     a = jac[:6, :6] - np.eye(6)
-    return np.concatenate([np.linalg.solve(a, -jac[:6, 6]), [1.0]])
+    return np.concatenate([_solve_or_least_squares(a, -jac[:6, 6]), [1.0]])
 
 
 def _scale(system: GearSystem, speed_rpm: float) -> np.ndarray:
@@ -847,7 +862,7 @@ def _shoot(system, props, m, scale, tolerance, max_iterations, initial_state):
     for iteration in range(1, max_iterations + 1):
         if size < tolerance:
             return z, iteration, True
-        step = np.linalg.solve(jac[:6, :6] - np.eye(6), -r)
+        step = _solve_or_least_squares(jac[:6, :6] - np.eye(6), -r)
         factor = 1.0
         for _ in range(8):
             trial = z.copy()
