@@ -10,7 +10,9 @@ The computation lives in :mod:`gearlib.geometry` and the drawing in
 from __future__ import annotations
 
 import html
+import re
 from contextlib import contextmanager
+from dataclasses import dataclass
 
 import ipywidgets as w
 import matplotlib.pyplot as plt
@@ -147,12 +149,14 @@ class Explorer:
         self.message = ""
         self.redraws = 0
         self._held = False
+        self._show_output = True  # False while static_player draws its frames
         for control in self.controls.values():
             control.observe(self._on_change, names="value")
         self.widget = w.VBox([*layout_rows(self), self.output])
         self.update()
 
     def compute(self, values: dict):  # pragma: no cover - abstract
+        """Control values -> result; everything :meth:`draw` needs is in the result."""
         raise NotImplementedError
 
     def draw(self, result) -> str:  # pragma: no cover - abstract
@@ -164,13 +168,20 @@ class Explorer:
 
     @contextmanager
     def hold_updates(self):
-        """Set several controls at once and redraw once at the end."""
+        """Set several controls at once and redraw once at the end.
+
+        Holds nest: a hold taken inside another (an observer such as the
+        geometry's pitch-system toggle, set within a caller's hold) neither
+        releases the outer hold nor redraws; the outermost hold redraws once.
+        """
+        outermost = not self._held
         self._held = True
         try:
             yield self
         finally:
-            self._held = False
-            self.update()
+            if outermost:
+                self._held = False
+                self.update()
 
     def values(self) -> dict:
         """Current control values."""
@@ -178,28 +189,204 @@ class Explorer:
 
     def update(self) -> None:
         """Recompute from the controls and redraw (never raises for bad input)."""
+        self._show(*self._attempt(self.values()))
+
+    def _attempt(self, values: dict) -> tuple:
+        """``(result, "")``, or ``(None, message)`` for a combination that cannot be made."""
+        try:
+            return self.compute(values), ""
+        except (GearInputError, ValueError) as exc:
+            return None, str(exc)
+
+    def _show(self, result, message: str) -> None:
+        """Draw ``result``, or ``message`` when there is none, and update the readout."""
         for ax in self.axes.values():
             ax.clear()
-        try:
-            result = self.compute(self.values())
-        except (GearInputError, ValueError) as exc:
-            self.result, self.message = None, str(exc)
+        self.result, self.message = result, message
+        if result is None:
             self.readout.value = f"<p style='color:#b00020'><b>No valid gear pair:</b> {html.escape(self.message)}</p>"
             for ax in self.axes.values():
                 ax.text(0.5, 0.5, "no valid gear pair:\n" + _wrap(self.message), ha="center", va="center", transform=ax.transAxes, color="#b00020", fontsize=9)
                 ax.set_axis_off()
         else:
-            self.result, self.message = result, ""
             for ax in self.axes.values():
                 ax.set_axis_on()
             self.readout.value = self.draw(result)
         self.redraws += 1
-        _show_figure(self.output, self.figure)
+        if self._show_output:
+            _show_figure(self.output, self.figure)
+
+    def static_player(self, control: str, values, *, shared_axes: bool = True, fps: float = 2.0,
+                      dpi: float = 80.0, icon_stylesheet: str | None = None) -> "StaticPlayer":
+        """Precompute the figure over a grid of one control, for a page with no kernel.
+
+        Each value of ``values`` is set on ``self.controls[control]`` in
+        turn; the explorer redraws exactly as it does live (the same
+        :meth:`compute` and :meth:`draw`), and the figure, captioned with
+        the control's value, becomes one frame of matplotlib's JavaScript
+        animation player (:meth:`matplotlib.animation.Animation.to_jshtml`).
+        In the static book, moving the player's slider shows the frames
+        with no kernel and no network.  The other controls keep their
+        current values; the control is set back afterwards.
+
+        Parameters
+        ----------
+        control : str
+            Name of the control to vary (a key of :attr:`controls`).
+        values : sequence of float
+            The control values, one frame each, within the control's range.
+        shared_axes : bool
+            Give every frame the same axis limits (those that hold all the
+            frames), so that moving the slider shows the change, not a
+            rescaling.
+        fps : float
+            Frame rate of the player's play button. [1/s]
+        dpi : float
+            Resolution of the frames (they are embedded PNG images). [1/in]
+        icon_stylesheet : str or None
+            URL of a Font Awesome 4 stylesheet for the player's buttons.
+            matplotlib's template links one from a CDN, which an offline
+            page cannot reach; by default the link is left out and the page
+            supplies the icons (the book's theme, pydata-sphinx-theme,
+            ships Font Awesome 6, which knows the template's icon names).
+
+        Returns
+        -------
+        StaticPlayer
+            The player's HTML (shown by Jupyter through ``_repr_html_``),
+            with the values and the frames' messages.
+
+        Raises
+        ------
+        ValueError
+            For an unknown control, fewer than two values, or a value out
+            of the control's range.
+        """
+        from matplotlib.animation import FuncAnimation
+
+        if control not in self.controls:
+            raise ValueError(f"control must be one of {sorted(self.controls)}; got {control!r}")
+        slider = self.controls[control]
+        values = [float(v) for v in values]
+        if len(values) < 2:
+            raise ValueError(f"values must hold at least two {control} values for a player; got {values}")
+        lo, hi = _control_range(slider)
+        slack = 1e-9 * (hi - lo)  # round-off of a grid such as np.arange(0, 0.31, 0.05)
+        outside = [v for v in values if not lo - slack <= v <= hi + slack]
+        if outside:
+            raise ValueError(f"values of {control} must lie within its slider range [{lo:g}, {hi:g}]; got {outside}")
+        values = [min(max(v, lo), hi) for v in values]
+
+        original = self.values()
+        outcomes = []  # (result, message) of each frame, computed once
+        self._held = True  # set the control without redrawing; the figure is redrawn at the end
+        try:
+            for value in values:
+                slider.value = value
+                outcomes.append(self._attempt(self.values()))
+        finally:
+            for name, value in original.items():
+                self.controls[name].value = value
+            self._held = False
+        limits = self._common_limits(outcomes) if shared_axes else {}
+
+        label = slider.description.split("[")[0].strip()
+        unit = slider.description[len(label):].strip().strip("[]")
+        grid = next(iter(self.axes.values())).get_subplotspec().get_gridspec()
+        top, height = grid.top, self.figure.get_figheight()
+        _set_grid_top(self.figure, grid, top - 0.3 / height)  # a band of 0.3 in for the caption
+        caption = self.figure.suptitle("", x=0.02, y=1 - 0.06 / height, ha="left", va="top", fontsize=11)
+
+        def draw_frame(i):
+            self._show(*outcomes[i])
+            for name, (xlim, ylim) in limits.items():
+                self.axes[name].set_xlim(xlim)
+                self.axes[name].set_ylim(ylim)
+            no_result = "  (no result: see the figure)" if outcomes[i][1] else ""
+            caption.set_text(f"{label} = {values[i]:g} {unit}".rstrip() + no_result)
+
+        self._show_output = False
+        try:
+            animation = FuncAnimation(self.figure, draw_frame, frames=len(values), init_func=lambda: None,
+                                      interval=1000.0 / fps, repeat=False)
+            with plt.rc_context({"savefig.dpi": dpi}):
+                page = animation.to_jshtml(default_mode="once")
+        finally:
+            self._show_output = True
+            caption.remove()
+            _set_grid_top(self.figure, grid, top)
+            self.update()
+        page = _REMOTE_ICON_LINK.sub("" if icon_stylesheet is None else f'<link rel="stylesheet" href="{html.escape(icon_stylesheet)}">', page)
+        return StaticPlayer(page, control, tuple(values), tuple(message for _, message in outcomes))
+
+    def _common_limits(self, outcomes) -> dict:
+        """For each panel, the x and y limits that hold every frame's drawing."""
+        spans = {}
+        for result, message in outcomes:
+            if result is None:
+                continue
+            self._show(result, message)
+            for name, ax in self.axes.items():
+                (x0, x1), (y0, y1) = ax.get_xlim(), ax.get_ylim()
+                old = spans.get(name, ((x0, x1), (y0, y1)))
+                spans[name] = ((min(old[0][0], x0), max(old[0][1], x1)), (min(old[1][0], y0), max(old[1][1], y1)))
+        return spans
 
     def _ipython_display_(self):
         from IPython.display import display
 
         display(self.widget)
+
+
+_REMOTE_ICON_LINK = re.compile(r'<link rel="stylesheet"\s+href="https?://[^"]*font-awesome[^"]*">')
+
+
+def _set_grid_top(figure, grid, top: float) -> None:
+    """Move the top of ``grid``'s panels to ``top`` (a fraction of the figure height).
+
+    ``GridSpec.update`` only moves the axes of figures pyplot still manages,
+    and the explorers' figures are closed to pyplot.
+    """
+    grid.update(top=top)
+    for ax in figure.axes:
+        spec = ax.get_subplotspec()
+        if spec is not None and spec.get_topmost_subplotspec().get_gridspec() is grid:
+            ax.set_position(spec.get_position(figure))
+
+
+def _control_range(control) -> tuple[float, float]:
+    """The (min, max) of a slider's real value (a log slider's are exponents)."""
+    if hasattr(control, "base"):
+        return control.base ** control.min, control.base ** control.max
+    return control.min, control.max
+
+
+@dataclass(frozen=True)
+class StaticPlayer:
+    """Frames of an explorer over one control, playable in a static page.
+
+    Made by :meth:`Explorer.static_player`.  Jupyter and the book show
+    :attr:`html`, matplotlib's animation player with the frames embedded.
+
+    Attributes
+    ----------
+    html : str
+        The player: markup, matplotlib's player script and the frames.
+    control : str
+        The control varied.
+    values : tuple of float
+        Its value in each frame.
+    messages : tuple of str
+        For each frame, the explorer's message (empty when it drew a result).
+    """
+
+    html: str
+    control: str
+    values: tuple
+    messages: tuple
+
+    def _repr_html_(self) -> str:
+        return self.html
 
 
 def _two_columns(explorer, left, right, extra_right=()):
@@ -389,7 +576,7 @@ class LubricationExplorer(Explorer):
     @property
     def lubrication(self):
         """The lubrication cycle drawn last, or None."""
-        return self.result
+        return None if self.result is None else self.result[0]
 
     def compute(self, v: dict):
         import warnings
@@ -407,10 +594,15 @@ class LubricationExplorer(Explorer):
                 self._cycle_cache[load], v["speed"], lubricant=oil,
                 roughness_pinion=v["roughness"] * 1e-6 * INCH, roughness_gear=v["roughness"] * 1e-6 * INCH, model=v["model"],
             )
-        self.validity_notes = sorted({str(c.message) for c in caught})
-        return lub
+        return lub, sorted({str(c.message) for c in caught})
 
-    def draw(self, lub) -> str:
+    @property
+    def validity_notes(self) -> list:
+        """The validity warnings of the models for the cycle drawn last."""
+        return [] if self.result is None else self.result[1]
+
+    def draw(self, result) -> str:
+        lub, validity_notes = result
         if self._twin is not None:
             self._twin.remove()
         plotting.draw_friction_along_path(self.axes["friction"], lub)
@@ -428,7 +620,7 @@ class LubricationExplorer(Explorer):
             ("friction torque, pinion", f"{t1.min() * scale:.3g} to {t1.max() * scale:.3g} lb in"),
         ]
         body = "".join(f"<tr><td>{a}</td><td style='text-align:right'>{html.escape(b)}</td></tr>" for a, b in rows)
-        notes = "".join(f"<p style='color:#8a6d00;font-size:85%'>&#9888; {html.escape(n)}</p>" for n in self.validity_notes)
+        notes = "".join(f"<p style='color:#8a6d00;font-size:85%'>&#9888; {html.escape(n)}</p>" for n in validity_notes)
         return f"<table class='gearlib-readout'>{body}</table>{notes}"
 
 
@@ -453,7 +645,9 @@ class DynamicsExplorer(Explorer):
         self.controls = {
             "speed": slider(w.FloatSlider, "pinion speed [rpm]", float(self.case.speed_rpm), 100.0, 20000.0, 100.0),
             "load": slider(w.FloatSlider, "load [lbf]", round(self.case.transmitted_load / 4.4482216152605, 1), 50.0, 10000.0, 50.0),
-            "mesh_damping": slider(w.FloatSlider, "mesh damping ratio", self.case.mesh_damping_ratio, 0.0, 0.3, 0.01),
+            # Not down to 0: with no mesh damping the teeth chatter at low speed and Newton
+            # runs out of steps (15 s for one steady state at 150 rpm, not converged; 0.1 s at 0.01).
+            "mesh_damping": slider(w.FloatSlider, "mesh damping ratio", self.case.mesh_damping_ratio, min(0.01, self.case.mesh_damping_ratio), 0.3, 0.01),
             "backlash": slider(w.FloatSlider, "backlash [in]", round(self.case.pair.normal_backlash / INCH, 4), 0.0, 0.01, 0.0005, readout_format=".4f"),
         }
         figure = plt.figure(figsize=(9.5, 4.8))
@@ -464,7 +658,7 @@ class DynamicsExplorer(Explorer):
     @property
     def response(self):
         """The dynamic response drawn last, or None."""
-        return self.result
+        return None if self.result is None else self.result[0]
 
     def compute(self, v: dict):
         import dataclasses
@@ -482,13 +676,14 @@ class DynamicsExplorer(Explorer):
         with warnings.catch_warnings(record=True) as caught:
             warnings.simplefilter("always")
             system = case.gear_system()
-            self._static = case.mesh_cycle()
+            static = case.mesh_cycle()
             response = steady_state(system, v["speed"])
-        self.notes = sorted({str(c.message) for c in caught if issubclass(c.category, ConvergenceWarning)})
-        return response
+        notes = sorted({str(c.message) for c in caught if issubclass(c.category, ConvergenceWarning)})
+        return response, static, notes
 
-    def draw(self, response) -> str:
-        plotting.draw_dynamic_load(self.axes["load"], [response], self._static)
+    def draw(self, result) -> str:
+        response, static, notes = result
+        plotting.draw_dynamic_load(self.axes["load"], [response], static)
         rows = [
             ("dynamic factor", f"{response.dynamic_factor:.3f}"),
             ("teeth separate", "yes" if response.separated else "no"),
@@ -497,7 +692,7 @@ class DynamicsExplorer(Explorer):
             ("periodicity residual", f"{response.residual:.1e}"),
         ]
         body = "".join(f"<tr><td>{a}</td><td style='text-align:right'>{b}</td></tr>" for a, b in rows)
-        notes = "".join(f"<p style='color:#b00020;font-size:85%'>&#9888; {html.escape(n)}</p>" for n in self.notes)
+        notes = "".join(f"<p style='color:#b00020;font-size:85%'>&#9888; {html.escape(n)}</p>" for n in notes)
         return f"<table class='gearlib-readout'>{body}</table>{notes}"
 
 
@@ -509,7 +704,7 @@ def dynamics_explorer(case=None) -> DynamicsExplorer:
 STUDY_SLIDERS = {
     # parameter: (description, min, max, step, scale from the slider to SI)
     "transmitted_load": ("load [lbf]", 100.0, 5000.0, 100.0, 4.4482216152605),
-    "mesh_damping_ratio": ("mesh damping ratio", 0.0, 0.3, 0.01, 1.0),
+    "mesh_damping_ratio": ("mesh damping ratio", 0.01, 0.3, 0.01, 1.0),  # not 0: see DynamicsExplorer
     "tooth_stiffness_scale": ("tooth stiffness x", 0.5, 2.0, 0.05, 1.0),
     "gear_inertia_scale": ("gear inertia x", 0.25, 2.0, 0.05, 1.0),
     "shaft_stiffness": ("shaft stiffness [lb in/rad]", 1000.0, 50000.0, 1000.0, 4.4482216152605 * 0.0254),
@@ -537,7 +732,8 @@ class StudyExplorer(Explorer):
             "speeds": w.FloatRangeSlider(value=(1000.0, 14000.0), min=200.0, max=25000.0, step=100.0, description="speeds [rpm]",
                                          style=SLIDER_STYLE, layout=w.Layout(**SLIDER_LAYOUT), continuous_update=False),
             "parameter": w.Dropdown(options=PARAMETERS, value="mesh_damping_ratio", description="parameter", style=SLIDER_STYLE, layout=w.Layout(**SLIDER_LAYOUT)),
-            "value": make_slider(w.FloatSlider, "mesh damping ratio", 0.05, 0.0, 0.3, 0.01),
+            # The range of the starting parameter, as _on_parameter sets it for any parameter.
+            "value": make_slider(w.FloatSlider, STUDY_SLIDERS["mesh_damping_ratio"][0], 0.05, *STUDY_SLIDERS["mesh_damping_ratio"][1:4]),
         }
         self._base_cache = {}
         self._speed_sweep = speed_sweep
@@ -559,7 +755,7 @@ class StudyExplorer(Explorer):
     @property
     def sweep(self):
         """The varied case's sweep drawn last, or None."""
-        return self.result
+        return None if self.result is None else self.result[1]
 
     def _speeds(self, v):
         lo, hi = v["speeds"]
@@ -578,11 +774,12 @@ class StudyExplorer(Explorer):
                 self._base_cache = {key: self._speed_sweep(self.case.gear_system(), speeds, label="base case")}
             scale = STUDY_SLIDERS[v["parameter"]][4]
             varied = vary(self.case, v["parameter"], v["value"] * scale)
-            return self._speed_sweep(varied.gear_system(), speeds, label=f"{v['parameter']} = {v['value']:g}")
+            sweep = self._speed_sweep(varied.gear_system(), speeds, label=f"{v['parameter']} = {v['value']:g}")
+        return self._base_cache[key], sweep
 
-    def draw(self, sweep) -> str:
+    def draw(self, result) -> str:
         ax = self.axes["sweep"]
-        base = next(iter(self._base_cache.values()))
+        base, sweep = result
         ax.plot(base.speed_rpm, base.dynamic_factor, color="0.5", lw=1.2, ls="--", label="base case")
         ax.plot(sweep.speed_rpm, sweep.dynamic_factor, color="C0", lw=2, label=sweep.label)
         sep = sweep.separated

@@ -5,8 +5,11 @@ The ``book`` fixture runs ``jupyter-book build . --toc book/_toc.yml -W
 with the Python environment that runs pytest. The build executes every
 notebook of the toc (``execute_notebooks: force``), so tests that need
 executed notebooks read the built book instead of executing them again.
+``GEARLIB_REUSE_BOOK=1`` reuses the last successful build instead (for work
+on the book's tests only: it does not check today's sources).
 """
 
+import os
 import shutil
 import subprocess
 import sys
@@ -83,6 +86,12 @@ def book():
     if missing:
         pytest.fail(f"vendored JavaScript is missing: {missing}. Run `make vendor` (or `make test`).", pytrace=False)
 
+    log = BUILD / "build.log"
+    if os.environ.get("GEARLIB_REUSE_BOOK") == "1":  # working on the book's tests only: reuse the last good build
+        if not (log.is_file() and (HTML / "index.html").is_file()):
+            pytest.fail("GEARLIB_REUSE_BOOK=1, but there is no complete earlier build in _build/", pytrace=False)
+        return Book(html=HTML, output=log.read_text(encoding="utf-8"), seconds=0.0)
+
     shutil.rmtree(BUILD, ignore_errors=True)  # a fresh build: every notebook runs against today's gearlib
     command = _jupyter_book_command()
     started = time.monotonic()
@@ -99,6 +108,7 @@ def book():
             f"----- build output -----\n{result.stdout}\n" + "\n".join(logs or ["(no notebook error logs)"]),
             pytrace=False,
         )
+    log.write_text(result.stdout, encoding="utf-8")  # only a successful build is kept for GEARLIB_REUSE_BOOK
     _BUILDS.append((seconds, result.stdout))
     return Book(html=HTML, output=result.stdout, seconds=seconds)
 

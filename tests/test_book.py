@@ -3,7 +3,9 @@
 The book is built once per run by the ``book`` fixture (conftest.py), which
 also executes the notebooks. The browser test opens every page in headless
 Chromium (Debian's /usr/bin/chromium, driven by playwright) with every
-request off 127.0.0.1 blocked, and saves a screenshot of each page under
+request off 127.0.0.1 blocked, moves the slider of each precomputed player
+(the figures that stay interactive with no kernel) and checks that the
+picture changes, and saves a screenshot of each page under
 _build/screenshots/.
 """
 
@@ -96,7 +98,11 @@ def test_chapter_page_has_executed_outputs(book, docname):
     page = book.page(docname)
     found = elements(page)
 
-    images = [attrs["src"] for tag, attrs, ancestors in found if tag == "img" and "cell_output" in ancestors]
+    # A player's <img> (matplotlib's to_jshtml) gets its frames from its script, so it has no src here.
+    images = [
+        attrs["src"] for tag, attrs, ancestors in found
+        if tag == "img" and "cell_output" in ancestors and not (attrs.get("id") or "").startswith("_anim_img")
+    ]
     assert images, f"{page.name}: no image (matplotlib figure) in any cell output; were the cells executed?"
     for src in images:
         assert src.startswith("data:") or (page.parent / src).is_file(), f"{page.name}: image {src} is not in the build"
@@ -159,7 +165,10 @@ SCREENSHOTS = BUILD / "screenshots"
 # The toc's pages, plus Sphinx's search and index pages, which have their own
 # scripts (the search index) and must work offline too. index.html is left out:
 # it is only a redirect to the root page (checked above).
-BROWSER_PAGES = DOCNAMES + ["search", "genindex"]
+# The API reference adds the module index and, through sphinx.ext.viewcode, a
+# highlighted source page for each public module of gearlib.
+GEARLIB_MODULES = sorted(p.stem for p in (ROOT / "gearlib").glob("*.py") if not p.stem.startswith("_"))
+BROWSER_PAGES = DOCNAMES + ["search", "genindex", "py-modindex", "_modules/index"] + [f"_modules/gearlib/{name}" for name in GEARLIB_MODULES]
 
 # No failed request and no page error is allowed. The known ones are fixed:
 # "Identifier 'THEBE_JS_URL' has already been declared" by leaving out
@@ -220,6 +229,46 @@ IMAGES_REPORT = """() => {
 }"""
 
 
+# matplotlib's animation player (to_jshtml), made by gearlib.widgets.Explorer.static_player:
+# an <img> showing one frame and a range <input> choosing it, in a div.animation.
+PLAYERS_REPORT = """() => [...document.querySelectorAll('.animation')].map(player => {
+  const slider = player.querySelector('input.anim-slider'), img = player.querySelector('img');
+  return {
+    slider: slider && slider.id, img: img && img.id, frames: slider ? Number(slider.max) + 1 : 0,
+    src: img ? img.src : '', shown: !!img && img.complete && img.naturalWidth > 0,
+    // the buttons' Font Awesome icons, drawn as <svg> by the theme's own copy (none from a CDN)
+    icons: player.querySelectorAll('.anim-buttons svg').length,
+    buttons: player.querySelectorAll('.anim-buttons button').length,
+  };
+})"""
+
+
+def builds_players(docname: str) -> bool:
+    """Whether a chapter notebook makes a precomputed player for the static book."""
+    source = notebook_source(docname)
+    return source is not None and ".static_player(" in source.read_text(encoding="utf-8")
+
+
+def move_players(page) -> list:
+    """Drag each player's slider to its last frame and back; say what the picture did."""
+    moved = []
+    for player in page.evaluate(PLAYERS_REPORT):
+        slider, img = page.locator(f"#{player['slider']}"), page.locator(f"#{player['img']}")
+        first_png = img.screenshot()
+        slider.focus()
+        slider.press("End")  # the keyboard moves a range input and fires its input event, as a drag does
+        page.wait_for_function("([id, src]) => document.getElementById(id).src !== src", arg=[player["img"], player["src"]], timeout=5_000)
+        last = page.evaluate("id => { const i = document.getElementById(id); return {src: i.src, shown: i.complete && i.naturalWidth > 0}; }", player["img"])
+        last_png = img.screenshot()
+        slider.press("Home")
+        back = page.evaluate("id => document.getElementById(id).src", player["img"])
+        moved.append(player | {
+            "src_changed": last["src"] != player["src"], "last_shown": last["shown"],
+            "picture_changed": last_png != first_png, "back_to_first": back == player["src"],
+        })
+    return moved
+
+
 def _skip_or_fail(reason):
     if os.environ.get("CI", "").lower() == "true":
         pytest.fail(f"{reason}. CI=true: the browser test must run in CI, not be skipped.", pytrace=False)
@@ -252,6 +301,12 @@ def served_book(book):
     yield f"http://127.0.0.1:{server.server_address[1]}/"
     server.shutdown()
     server.server_close()
+
+
+def test_browser_test_covers_every_built_page(book):
+    """A page added to the build (a new toc entry, a new module's source page) is opened below too."""
+    pages = {str(p.relative_to(book.html).with_suffix("")) for p in built_pages(book)} - {"index"}
+    assert pages == set(BROWSER_PAGES), f"built but not opened: {sorted(pages - set(BROWSER_PAGES))}; listed but not built: {sorted(set(BROWSER_PAGES) - pages)}"
 
 
 @pytest.mark.parametrize("docname", BROWSER_PAGES)
@@ -291,6 +346,10 @@ def test_page_renders_offline_in_a_browser(chromium, served_book, book, docname)
             except PlaywrightTimeout:
                 pass  # MathJax did not load: the report below shows the math unrendered
         math = page.evaluate(MATH_REPORT)  # on every page: a page with only raw "$...$" has no .math
+        try:
+            players = move_players(page)
+        except PlaywrightTimeout as exc:
+            players = [{"error": f"moving a player's slider did not change its picture: {exc}"}]
         images = page.evaluate(IMAGES_REPORT)
         SCREENSHOTS.mkdir(parents=True, exist_ok=True)
         page.screenshot(path=str(SCREENSHOTS / f"{docname.replace('/', '-')}.png"), full_page=True)
@@ -311,6 +370,15 @@ def test_page_renders_offline_in_a_browser(chromium, served_book, book, docname)
         assert widgets["visible_sliders"] > 0, f"no slider shown: {widgets}"
         assert not widgets["clipped"], f"slider labels or values cut off, the widget is wider than the page: {widgets['clipped']}"
         assert images["shown"] > 0, "no figure shown in the chapter's cell outputs"
+    if docname in NOTEBOOK_DOCS and builds_players(docname):
+        assert players, "the notebook makes a static player, but the page shows none"
+    for player in players:
+        assert "error" not in player, player.get("error")
+        assert player["frames"] >= 2 and player["shown"], f"player without frames or picture: {player}"
+        assert player["src_changed"] and player["last_shown"], f"moving the slider did not show another frame: {player}"
+        assert player["picture_changed"], f"the player's picture looks the same after moving its slider: {player}"
+        assert player["back_to_first"], f"the slider's first position does not show the first frame again: {player}"
+        assert player["icons"] == player["buttons"] > 0, f"player buttons without their icons (Font Awesome missing?): {player}"
 
 
 @pytest.mark.parametrize("path", [p for p in COMMITTED_NOTEBOOKS if not p.name.startswith("07")], ids=lambda p: p.stem)

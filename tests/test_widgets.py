@@ -209,3 +209,63 @@ def test_comparison_explorer_redraws():
     assert np.all(explorer.ratings["agma_2001"]["load_ratio"] > before)  # poorer accuracy, larger factor
     labels = [ln.get_label() for ln in explorer.axes["comparison"].get_lines()]
     assert any("ISO 6336" in label for label in labels) and any("gearlib" in label for label in labels)
+
+
+# --- the precomputed players of the static book --------------------------------
+
+def test_static_player_draws_one_frame_per_value_with_the_live_explorer():
+    """Explorer.static_player: frames from the explorer's own compute/draw, no CDN link, state restored."""
+    import re
+
+    explorer = geometry_explorer()
+    explorer.controls["speed"].value = 1500.0
+    start = explorer.controls["speed"].value
+    before = sliding_line(explorer).get_ydata().copy()
+    player = explorer.static_player("speed", [1000.0, 2000.0, 4000.0])
+    assert player.values == (1000.0, 2000.0, 4000.0) and player.messages == ("", "", "")
+    frames = re.findall(r"data:image/png;base64,", player.html)
+    assert len(frames) == 3
+    assert 'class="anim-slider"' in player.html
+    assert not re.search(r'(href|src)="(https?:)?//', player.html), "the player must not load anything from the network"
+    assert player._repr_html_() == player.html
+    # the live explorer is back where it was
+    assert explorer.controls["speed"].value == start
+    np.testing.assert_array_equal(sliding_line(explorer).get_ydata(), before)
+
+
+def test_static_player_frame_that_cannot_be_made_keeps_its_message():
+    explorer = geometry_explorer()  # the report's gears, not the state the other tests left
+    player = explorer.static_player("teeth_pinion", [12, 36])
+    assert "undercut" in player.messages[0] and player.messages[1] == ""
+    assert explorer.controls["teeth_pinion"].value == 36 and explorer.message == ""
+
+
+@pytest.mark.parametrize(
+    "control, values, match",
+    [
+        ("rpm", [1000.0, 2000.0], "control must be one of"),
+        ("speed", [1000.0], "at least two"),
+        ("speed", [1000.0, 50000.0], r"slider range \[100, 10000\]; got \[50000.0\]"),
+    ],
+)
+def test_static_player_rejects_bad_requests(explorer, control, values, match):
+    with pytest.raises(ValueError, match=match):
+        explorer.static_player(control, values)
+
+
+def test_static_player_frames_share_axis_limits(stiffness):
+    """With shared_axes, every frame is drawn on the same limits (those of all frames)."""
+    seen = []
+    original = stiffness._show
+
+    def spy(result, message):
+        original(result, message)
+        seen.append(stiffness.axes["load"].get_ylim())
+
+    stiffness._show = spy
+    try:
+        stiffness.static_player("load", [500.0, 5000.0])
+    finally:
+        del stiffness._show
+    # the frames are the last two draws before the final restore
+    assert seen[-3] == pytest.approx(seen[-2])

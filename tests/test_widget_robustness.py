@@ -1,0 +1,331 @@
+"""Robustness of every ipywidgets explorer: corners of the slider ranges and random points.
+
+Each of the six explorers of :mod:`gearlib.widgets` is driven, with no
+kernel, through
+
+* its *corners*. With its dropdowns / toggles at their defaults: all
+  sliders at their minimum, all at their maximum, and each slider alone at
+  its minimum and at its maximum with the others at their defaults
+  (``2 + 2n`` states for ``n`` sliders). A range slider's minimum is its
+  narrowest band at the bottom, ``(min, min + step)``, its maximum the
+  narrowest band at the top, ``(max - step, max)``, and it has three more
+  states alone: the full span ``(min, max)`` and both handles together at
+  either end, ``(min, min)`` and ``(max, max)`` (a user can drag them
+  together; the sweeps then solve one speed ``points`` times). Then every
+  other combination of the choices: alone, with all sliders at min, with
+  all at max, and with each slider whose range the choice changes (the
+  study's ``value``, the geometry's ``pitch``) alone at its two ends.
+* random points (hypothesis): an option for every choice and a value
+  anywhere in every slider's range, which is read after the choices are set.
+
+After each state exactly one of "a result" and "a message" holds. With a
+message, the readout opens with the red paragraph and the message is a
+sentence. With a result, the figure renders (Agg), the readout has no
+``nan`` / ``inf``, and every drawn line with data has a finite point (lines
+may hold NaN on purpose, to break a curve). No warning escapes ``update()``:
+a warning the user should see belongs in the readout. Setting a whole
+state in one ``hold_updates()`` redraws exactly once, and no state takes
+longer than ``STATE_SECONDS``.
+
+Each explorer is built once per module; before each state its controls are
+reset to the defaults it was built with (dropdowns first, since they change
+other sliders' ranges).
+"""
+
+import re
+import time
+import warnings
+
+import matplotlib
+
+matplotlib.use("Agg")
+
+import ipywidgets as w  # noqa: E402
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+import pytest  # noqa: E402
+from hypothesis import HealthCheck, given, settings  # noqa: E402
+from hypothesis import strategies as st  # noqa: E402
+
+from gearlib import widgets  # noqa: E402
+
+# Build arguments; the sweeps get few speeds so that each state takes well under a second.
+POINTS = 12
+BUILDERS = {
+    "geometry": lambda: widgets.geometry_explorer(),
+    "stiffness": lambda: widgets.stiffness_explorer(),
+    "lubrication": lambda: widgets.lubrication_explorer(),
+    "dynamics": lambda: widgets.dynamics_explorer(),
+    "study": lambda: widgets.study_explorer(points=POINTS),
+    "comparison": lambda: widgets.comparison_explorer(points=POINTS),
+}
+# Corner states per explorer (see corner_states): geometry 2 + 2*8 with diametral pitch, and
+# 1 + 2 + 2 (pitch) with module; lubrication 2 + 2*5 with its default model, 1 + 2 for each of the
+# three others; study 2 + 2*2 + 3 (speeds) with its default parameter, 1 + 2 + 2 (value) for each of
+# the five others; comparison 2 + 2*4 + 3 (speeds).
+CORNERS = {"geometry": 23, "stiffness": 20, "lubrication": 21, "dynamics": 10, "study": 34, "comparison": 13}
+# Random points per explorer (the sweeps and the dynamics solve are the slow ones).
+EXAMPLES = {"geometry": 25, "stiffness": 25, "lubrication": 25, "dynamics": 15, "study": 6, "comparison": 6}
+
+RED = "<p style='color:#b00020'>"
+NAN_OR_INF = re.compile(r"\b(nan|inf|infinity)\b", re.IGNORECASE)
+# A state normally takes 0.01-1 s (a sweep of POINTS speeds up to ~2 s); the limit catches an
+# explorer that freezes (e.g. a mesh damping ratio of 0 once took minutes per sweep).
+STATE_SECONDS = 60.0
+
+
+# --------------------------------------------------------------------------- controls
+
+
+def is_choice(control):
+    return isinstance(control, (w.Dropdown, w.ToggleButtons))
+
+
+def control_range(control):
+    """What a control can hold, in the units of its ``.value``.
+
+    Returns one of ``("choice", options)``, ``("int", lo, hi, step)``,
+    ``("float", lo, hi, step)``, ``("log", lo, hi, None)`` (a
+    FloatLogSlider: its ``min``/``max`` are exponents, its range is
+    ``base**min`` to ``base**max`` and its ``.value`` the real value), or
+    ``("range", lo, hi, step)`` (a FloatRangeSlider: its value is a
+    (lo, hi) tuple within [lo, hi]).
+    """
+    if is_choice(control):
+        return ("choice", tuple(control.options))
+    if isinstance(control, w.FloatLogSlider):
+        return ("log", control.base**control.min, control.base**control.max, None)
+    if isinstance(control, (w.FloatRangeSlider, w.IntRangeSlider)):
+        return ("range", control.min, control.max, control.step)
+    if isinstance(control, w.IntSlider):
+        return ("int", control.min, control.max, control.step)
+    if isinstance(control, w.FloatSlider):
+        return ("float", control.min, control.max, control.step)
+    raise TypeError(f"no range known for {type(control).__name__}")
+
+
+def controls_and_ranges(explorer):
+    """``{name: control_range(control)}`` of an explorer's controls, in their current state."""
+    return {name: control_range(c) for name, c in explorer.controls.items()}
+
+
+def low_end(spec):
+    kind, lo, hi, step = spec
+    return (lo, min(lo + step, hi)) if kind == "range" else lo
+
+
+def high_end(spec):
+    kind, lo, hi, step = spec
+    return (max(hi - step, lo), hi) if kind == "range" else hi
+
+
+def extra_states(spec):
+    """States of one control beyond its two ends: a range slider's full span and its closed ends."""
+    kind, lo, hi, _ = spec
+    return [(lo, hi), (lo, lo), (hi, hi)] if kind == "range" else []
+
+
+# --------------------------------------------------------------------------- states
+
+
+def defaults_of(explorer):
+    return dict(explorer.values())
+
+
+def set_state(explorer, defaults, state):
+    """Reset ``explorer`` to ``defaults`` then apply ``state`` ({name: value}), redrawing once.
+
+    The reset sets the choices first, then the sliders. The state then sets
+    its choices, whose observers may change other sliders' ranges and values
+    (the study's ``parameter``, the geometry's ``pitch_system``), and only
+    then its sliders; a slider value given as a callable is called with the
+    control's range, read after the choices are set.
+    """
+    controls = explorer.controls
+    order = sorted(controls, key=lambda k: not is_choice(controls[k]))  # choices first
+    with explorer.hold_updates():
+        for name in order:
+            controls[name].value = defaults[name]
+        for name in order:
+            if name in state:
+                value = state[name]
+                controls[name].value = value(control_range(controls[name])) if callable(value) else value
+
+
+def corner_states(explorer, defaults):
+    """Every corner state of ``explorer`` (see the module docstring), as a list of (label, state).
+
+    With the choices at their defaults: all sliders at min, all at max, and
+    each slider alone at its min and at its max (plus a range slider's extra
+    states). With each other combination of the choices: the choices alone,
+    all sliders at min, all at max, and each slider whose range the choices
+    change (the study's ``value``, the geometry's ``pitch``) alone at its ends.
+    """
+    choice_names = [k for k, c in explorer.controls.items() if is_choice(c)]
+    slider_names = [k for k, c in explorer.controls.items() if not is_choice(c)]
+    default_combo = {k: defaults[k] for k in choice_names}
+    combos = [{}]
+    for name in choice_names:
+        combos = [{**combo, name: option} for combo in combos for option in explorer.controls[name].options]
+    set_state(explorer, defaults, {})
+    default_ranges = controls_and_ranges(explorer)
+    states = []
+    for combo in combos:
+        tag = "[" + ", ".join(f"{k}={v}" for k, v in combo.items()) + "] " if combo else ""
+        if combo == default_combo:
+            alone = slider_names
+        else:
+            set_state(explorer, defaults, combo)
+            ranges = controls_and_ranges(explorer)
+            alone = [k for k in slider_names if ranges[k] != default_ranges[k]]
+            states.append((f"{tag}others at defaults", dict(combo)))
+        states.append((f"{tag}all at min", {**combo, **{k: low_end for k in slider_names}}))
+        states.append((f"{tag}all at max", {**combo, **{k: high_end for k in slider_names}}))
+        for name in alone:
+            states.append((f"{tag}{name} at min", {**combo, name: low_end}))
+            states.append((f"{tag}{name} at max", {**combo, name: high_end}))
+            for value in extra_states(control_range(explorer.controls[name])):
+                states.append((f"{tag}{name} = {value}", {**combo, name: value}))
+    set_state(explorer, defaults, {})
+    return states
+
+
+def at_fraction(u):
+    """A slider value a fraction ``u`` (0 to 1) of the way along its range, read when it is set.
+
+    Log sliders are spanned in their exponent; int sliders round. For a
+    range slider, ``u`` is a pair of fractions for its two ends.
+    """
+
+    def value(spec):
+        kind, lo, hi, _ = spec
+        if kind == "range":
+            a, b = sorted(u)
+            return (lo + a * (hi - lo), lo + b * (hi - lo))
+        if kind == "log":
+            return min(max(lo * (hi / lo) ** u, lo), hi)
+        if kind == "int":
+            return round(lo + u * (hi - lo))
+        return lo + u * (hi - lo)
+
+    return value
+
+
+def random_state(explorer, data):
+    """Draw every control: an option for each choice, a fraction of its range for each slider.
+
+    The sliders are given as fractions (see :func:`at_fraction`) because
+    their ranges may depend on the choices drawn with them.
+    """
+    fraction = st.floats(0.0, 1.0)
+    state = {}
+    for name, control in explorer.controls.items():
+        if is_choice(control):
+            state[name] = data.draw(st.sampled_from(tuple(control.options)), label=name)
+        elif control_range(control)[0] == "range":
+            state[name] = at_fraction(data.draw(st.tuples(fraction, fraction), label=f"{name} (fractions)"))
+        else:
+            state[name] = at_fraction(data.draw(fraction, label=f"{name} (fraction)"))
+    return state
+
+
+# --------------------------------------------------------------------------- the invariant
+
+
+def check(explorer, label):
+    """The invariant after a state (see the module docstring)."""
+    has_result, has_message = explorer.result is not None, explorer.message != ""
+    assert has_result != has_message, f"{label}: result {explorer.result!r} and message {explorer.message!r}"
+    if not has_result:
+        assert explorer.readout.value.startswith(RED), f"{label}: readout {explorer.readout.value!r}"
+        message = explorer.message.strip()
+        assert len(message.split()) >= 3 and message[0].isalnum(), f"{label}: not a sentence: {message!r}"
+        assert not NAN_OR_INF.search(message), f"{label}: message {message!r}"
+        return
+    readout = re.sub(r"<[^>]*>", " ", explorer.readout.value)  # the text, not the tags
+    assert not NAN_OR_INF.search(readout), f"{label}: readout {readout!r}"
+    explorer.figure.canvas.draw()
+    for name, ax in explorer.axes.items():
+        for line in ax.get_lines():
+            x, y = np.broadcast_arrays(np.asarray(line.get_xdata(), dtype=float), np.asarray(line.get_ydata(), dtype=float))
+            if x.size and not np.any(np.isfinite(x) & np.isfinite(y)):
+                raise AssertionError(f"{label}: line {line.get_label()!r} of axis {name!r} has no finite point")
+
+
+def run_state(explorer, defaults, name, label, state):
+    """Apply ``state``, then check the invariant, the single redraw, that no warning escaped, and the time."""
+    started, redraws = time.perf_counter(), explorer.redraws
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always")
+        set_state(explorer, defaults, state)
+        label = f"{name} explorer, {label}, controls {explorer.values()}"
+        check(explorer, label)
+    seconds = time.perf_counter() - started
+    # One hold, one redraw, also when a choice's observer takes its own (nested) hold.
+    assert explorer.redraws - redraws == 1, f"{label}: {explorer.redraws - redraws} redraws for one hold_updates()"
+    escaped = [f"{c.category.__name__}: {c.message}" for c in caught]
+    assert not escaped, f"{label}: warnings escaped update(): {escaped}"
+    assert seconds < STATE_SECONDS, f"{label}: took {seconds:.0f} s; an explorer must not freeze"
+
+
+# --------------------------------------------------------------------------- tests
+
+
+@pytest.fixture(scope="module")
+def built():
+    """Each explorer, built once, with its default control values."""
+    explorers = {}
+    for name, build in BUILDERS.items():
+        explorer = build()
+        explorers[name] = (explorer, defaults_of(explorer))
+    yield explorers
+    for explorer, _ in explorers.values():
+        plt.close(explorer.figure)
+
+
+def test_ranges_are_read_from_every_control(built):
+    for name, (explorer, _) in built.items():
+        ranges = controls_and_ranges(explorer)
+        assert set(ranges) == set(explorer.controls), name
+        for spec in ranges.values():
+            if spec[0] != "choice":
+                assert spec[1] < spec[2], (name, spec)
+
+
+def test_study_parameter_sets_the_value_range(built):
+    """The study's value slider has its parameter's range, from the start and after each choice."""
+    fresh = widgets.study_explorer(points=4)
+    description, lo, hi, step, _ = widgets.STUDY_SLIDERS[fresh.controls["parameter"].value]
+    assert controls_and_ranges(fresh)["value"] == ("float", lo, hi, step)
+    assert fresh.controls["value"].description == description
+    plt.close(fresh.figure)
+    explorer, defaults = built["study"]
+    for parameter, (description, lo, hi, step, _) in widgets.STUDY_SLIDERS.items():
+        set_state(explorer, defaults, {"parameter": parameter})
+        assert controls_and_ranges(explorer)["value"] == ("float", lo, hi, step)
+        assert explorer.controls["value"].description == description
+
+
+@pytest.mark.parametrize("name", list(BUILDERS))
+def test_corners_draw_or_explain(built, name):
+    explorer, defaults = built[name]
+    states = corner_states(explorer, defaults)
+    assert len(states) == CORNERS[name], [label for label, _ in states]
+    for label, state in states:
+        run_state(explorer, defaults, name, label, state)
+    set_state(explorer, defaults, {})
+    assert explorer.message == "", f"{name}: defaults give {explorer.message!r}"
+
+
+@pytest.mark.parametrize("name", list(BUILDERS))
+def test_random_points_draw_or_explain(built, name):
+    explorer, defaults = built[name]
+
+    @settings(max_examples=EXAMPLES[name], deadline=None, database=None,
+              suppress_health_check=[HealthCheck.function_scoped_fixture, HealthCheck.too_slow])
+    @given(data=st.data())
+    def random_point(data):
+        run_state(explorer, defaults, name, "random point", random_state(explorer, data))
+
+    random_point()
+    set_state(explorer, defaults, {})
