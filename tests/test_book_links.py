@@ -1,0 +1,253 @@
+"""The built book's links, its figure index and its page sizes, checked offline.
+
+The book is read as a reader with no network gets it: the files of
+``_build/html``. Every HTML page (not ``_sources``/``_static``) is parsed once.
+
+* Links: every relative ``href`` of ``<a>``/``<link>`` and ``src`` of
+  ``<img>``/``<script>``/``<source>``/``<iframe>`` names a file of the build,
+  and its ``#fragment`` an ``id`` (or ``<a name>``) of the target page. A
+  broken link offline has no server to redirect it. ``http(s):``, ``mailto:``,
+  ``javascript:`` and ``data:`` URLs are not followed.
+* The figure index (book/figures.md): its table lists every figure captioned
+  in the report's text (../shared/report/, see the README), and every entry
+  links to its page (issue 8).
+* Page sizes: a page, with the local images it shows, stays under 10 MB. The
+  saved widget state and any ``data:`` image are inside the .html file, so
+  its size counts them.
+
+The checks are pure functions of the html root, so that they can be run on a
+damaged copy of the build to see them fail.
+"""
+
+import os
+import re
+from functools import lru_cache
+from html.parser import HTMLParser
+from pathlib import Path
+from urllib.parse import unquote, urlsplit
+
+import pytest
+
+from conftest import ROOT
+
+REPORT = ROOT.parent / "shared" / "report"  # the report's text (README: "kept in ../shared/report/")
+FIGURE_INDEX = "book/figures.html"
+MAX_PAGE_BYTES = 10 * 1024**2
+
+URL_ATTRIBUTE = {"a": "href", "link": "href", "img": "src", "script": "src", "source": "src", "iframe": "src"}
+NOT_FOLLOWED = re.compile(r"\s*((mailto|javascript|data|https?):|//)", re.IGNORECASE)
+CAPTION = re.compile(r"^Figure (II|III)\.(\d+)", re.MULTILINE)  # a caption line of the report
+FIGURE_NUMBER = re.compile(r"(II|III)\.\d+")
+
+
+# --- reading pages ----------------------------------------------------------
+
+class _Page(HTMLParser):
+    """One pass over a page: its ids, its URLs, and its table rows (cell texts, link URLs)."""
+
+    def __init__(self):
+        super().__init__(convert_charrefs=True)
+        self.ids = set()
+        self.urls = []  # (tag, url)
+        self.rows = []  # ([cell text, ...], [href, ...])
+        self._row = None
+
+    def handle_starttag(self, tag, attrs):
+        attrs = dict(attrs)
+        for key in ("id", "name") if tag == "a" else ("id",):  # <a name=...>: a legacy anchor
+            if attrs.get(key):
+                self.ids.add(attrs[key])
+        url = attrs.get(URL_ATTRIBUTE.get(tag, ""))
+        if url is not None:
+            self.urls.append((tag, url))
+        if tag == "tr":
+            self._row = ([], [])
+        elif self._row is not None:
+            if tag in ("td", "th"):
+                self._row[0].append("")
+            elif tag == "a" and url:
+                self._row[1].append(url)
+
+    def handle_data(self, data):
+        if self._row is not None and self._row[0]:
+            self._row[0][-1] += data
+
+    def handle_endtag(self, tag):
+        if tag == "tr" and self._row is not None:
+            self.rows.append(self._row)
+            self._row = None
+
+
+@lru_cache(maxsize=None)
+def _parsed(path, mtime_ns, size):
+    page = _Page()
+    page.feed(path.read_text(encoding="utf-8"))
+    page.close()
+    return page
+
+
+def parse(path):
+    """The parsed page, cached until the file changes."""
+    stat = path.stat()
+    return _parsed(path, stat.st_mtime_ns, stat.st_size)
+
+
+def pages(html_root):
+    """Every HTML page of a build (not the sources or the static files), sorted."""
+    skipped = ("_sources", "_static")
+    return sorted(p for p in html_root.rglob("*.html") if p.relative_to(html_root).parts[0] not in skipped)
+
+
+def link_problem(html_root, page, url):
+    """Why a URL on a page does not resolve in the build, or None if it does or is not followed.
+
+    Parameters
+    ----------
+    html_root : Path
+        The build's html folder, resolved.
+    page : Path
+        The page the URL is on.
+    url : str
+        The href or src, as written.
+
+    Returns
+    -------
+    str or None
+        The reason the link is broken.
+    """
+    if NOT_FOLLOWED.match(url):
+        return None
+    parts = urlsplit(url.strip())
+    target = Path(os.path.normpath(page.parent / unquote(parts.path))) if parts.path else page
+    if not target.is_relative_to(html_root):
+        return "points outside the build"
+    if target.is_dir():
+        target = target / "index.html"
+    if not target.is_file():
+        return f"no file {target.relative_to(html_root).as_posix()}"
+    fragment = unquote(parts.fragment)
+    if fragment and target.suffix == ".html" and fragment not in parse(target).ids:
+        return f"no id {fragment!r} in {target.relative_to(html_root).as_posix()}"
+    return None
+
+
+# --- the checks, as functions of the html root ---------------------------------
+
+def broken_links(html_root):
+    """Every relative link of the build that does not resolve, as "page: <tag> url -> reason"."""
+    root = Path(html_root).resolve()
+    broken = []
+    for page in pages(root):
+        for tag, url in parse(page).urls:
+            reason = link_problem(root, page, url)
+            if reason:
+                broken.append(f"{page.relative_to(root).as_posix()}: <{tag}> {url} -> {reason}")
+    return broken
+
+
+def external_links(html_root):
+    """How many <a> links of the build point at http(s) URLs (not followed offline)."""
+    root = Path(html_root).resolve()
+    return sum(
+        1 for page in pages(root) for tag, url in parse(page).urls if tag == "a" and re.match(r"\s*https?:", url, re.I)
+    )
+
+
+def figure_key(number):
+    """Sort key of a figure number: "II.3" -> (2, 3), "III.12" -> (3, 12)."""
+    part, n = number.split(".")
+    return len(part), int(n)
+
+
+def report_figures(report_dir=REPORT):
+    """The figures captioned in the report's text: lines that start with "Figure II.n" or "Figure III.n"."""
+    found = set()
+    for md in report_dir.glob("*.md"):
+        found.update(f"{part}.{n}" for part, n in CAPTION.findall(md.read_text(encoding="utf-8")))
+    return sorted(found, key=figure_key)
+
+
+def figure_index(html_root):
+    """The rows of the figure index that name a figure: {figure number: [the URLs the row links to]}."""
+    rows = parse(Path(html_root).resolve() / FIGURE_INDEX).rows
+    return {cells[0].strip(): links for cells, links in rows if cells and FIGURE_NUMBER.fullmatch(cells[0].strip())}
+
+
+def figure_link_problems(html_root):
+    """Entries of the figure index without a link to a page of the book, or whose link is broken."""
+    root = Path(html_root).resolve()
+    page = root / FIGURE_INDEX
+    problems = []
+    for figure, links in figure_index(root).items():
+        if not links:
+            problems.append(f"{figure}: no link")
+        for url in links:
+            reason = "not a page of the book" if NOT_FOLLOWED.match(url) else link_problem(root, page, url)
+            if reason:
+                problems.append(f"{figure}: {url} -> {reason}")
+    return problems
+
+
+def page_sizes(html_root):
+    """What each page weighs: its .html (with the data: URIs in it) plus the local images it shows.
+
+    Returns
+    -------
+    list of (str, int)
+        (page, bytes), largest first. An image shown twice on a page counts once.
+    """
+    root = Path(html_root).resolve()
+    sizes = []
+    for page in pages(root):
+        images = {
+            Path(os.path.normpath(page.parent / unquote(urlsplit(url.strip()).path)))
+            for tag, url in parse(page).urls
+            if tag in ("img", "source") and not NOT_FOLLOWED.match(url) and urlsplit(url.strip()).path
+        }
+        total = page.stat().st_size + sum(image.stat().st_size for image in images if image.is_file())
+        sizes.append((page.relative_to(root).as_posix(), total))
+    return sorted(sizes, key=lambda item: (-item[1], item[0]))
+
+
+def size_table(sizes):
+    """The page sizes as a text table, one page a line."""
+    return "\n".join(f"{size / 1024**2:9.2f} MB  {page}" for page, size in sizes)
+
+
+# --- the tests ---------------------------------------------------------------
+
+def test_every_relative_link_resolves(book):
+    broken = broken_links(book.html)
+    assert not broken, (
+        f"{len(broken)} broken links in the built book ({external_links(book.html)} external <a> links not followed):\n"
+        + "\n".join(broken)
+    )
+
+
+def test_figure_index_lists_every_figure_of_the_report(book):
+    if not REPORT.is_dir():
+        pytest.skip(f"the report's text is not at {REPORT}")
+    expected = report_figures()
+    assert expected, f"no figure caption found in {REPORT}"
+    listed = figure_index(book.html)
+    missing = [figure for figure in expected if figure not in listed]
+    unknown = [figure for figure in listed if figure not in expected]
+    assert not missing and not unknown, (
+        f"{FIGURE_INDEX}: figures of the report missing from the index: {missing}; "
+        f"listed but not captioned in the report: {unknown}"
+    )
+
+
+def test_every_figure_index_entry_links_to_its_page(book):
+    problems = figure_link_problems(book.html)
+    assert not problems, f"{FIGURE_INDEX}: entries without a working link to their page:\n" + "\n".join(problems)
+
+
+def test_no_page_weighs_10_mb(book, record_property):
+    sizes = page_sizes(book.html)
+    table = size_table(sizes)
+    (book.html.parent / "page_sizes.txt").write_text(table + "\n", encoding="utf-8")
+    record_property("page_sizes", table)
+    print(f"page sizes (html with its data: URIs, plus local images):\n{table}")
+    page, size = sizes[0]
+    assert size < MAX_PAGE_BYTES, f"{page} weighs {size / 1024**2:.1f} MB with its images (limit 10 MB)"
