@@ -160,3 +160,13 @@ def test_bad_inputs():
         simple_system(friction=(np.zeros(50), np.zeros(50)))
     with pytest.raises(ValueError, match="method must be one of"):
         steady_state(simple_system(), 1000.0, method="euler")
+
+
+def test_newton_step_survives_a_singular_period_map():
+    """With a Floquet multiplier of exactly 1 (no damping, teeth apart all period) J - I is singular;
+    the step is then the minimum-norm least-squares one, not a LinAlgError."""
+    from gearlib.dynamics import _solve_or_least_squares
+
+    a = np.diag([1.0, 2.0, 0.0])
+    np.testing.assert_allclose(_solve_or_least_squares(a, np.array([1.0, 4.0, 0.0])), [1.0, 2.0, 0.0])
+    np.testing.assert_allclose(_solve_or_least_squares(np.eye(3) * 2, np.ones(3)), 0.5 * np.ones(3))
