@@ -247,8 +247,9 @@ class Explorer:
             URL of a Font Awesome 4 stylesheet for the player's buttons.
             matplotlib's template links one from a CDN, which an offline
             page cannot reach; by default the link is left out and the page
-            supplies the icons (the book's theme, pydata-sphinx-theme,
-            ships Font Awesome 6, which knows the template's icon names).
+            supplies the icons: the book's theme, pydata-sphinx-theme, ships
+            Font Awesome 6, and JupyterLab 4 a Font Awesome 5 stylesheet, and
+            both know the template's (version 4) icon names.
 
         Returns
         -------
