@@ -9,8 +9,9 @@ The book is read as a reader with no network gets it: the files of
   broken link offline has no server to redirect it. ``http(s):``, ``mailto:``,
   ``javascript:`` and ``data:`` URLs are not followed.
 * The figure index (book/figures.md): its table lists every figure captioned
-  in the report's text (../shared/report/, see the README), and every entry
-  links to its page (issue 8).
+  in the report's text (the list committed in tests/data/report_figures.txt,
+  itself checked against ../shared/report/ where that is present), and every
+  entry links to its page (issue 8).
 * Page sizes: a page, with the local images it shows, stays under 10 MB. The
   saved widget state and any ``data:`` image are inside the .html file, so
   its size counts them.
@@ -224,11 +225,24 @@ def test_every_relative_link_resolves(book):
     )
 
 
-def test_figure_index_lists_every_figure_of_the_report(book):
+def committed_report_figures():
+    """The report's figure numbers as committed in tests/data/report_figures.txt (comments skipped)."""
+    lines = (ROOT / "tests" / "data" / "report_figures.txt").read_text(encoding="utf-8").splitlines()
+    return [line.strip() for line in lines if line.strip() and not line.startswith("#")]
+
+
+def test_committed_figure_list_matches_the_report():
+    """tests/data/report_figures.txt is the report's captions (checked wherever the report's text is)."""
     if not REPORT.is_dir():
-        pytest.skip(f"the report's text is not at {REPORT}")
+        pytest.skip(f"the report's text is not at {REPORT}; the committed list is used as it is")
     expected = report_figures()
     assert expected, f"no figure caption found in {REPORT}"
+    assert committed_report_figures() == expected
+
+
+def test_figure_index_lists_every_figure_of_the_report(book):
+    expected = committed_report_figures()
+    assert len(expected) == 32, "II.1-II.20 and III.1-III.12"
     listed = figure_index(book.html)
     missing = [figure for figure in expected if figure not in listed]
     unknown = [figure for figure in listed if figure not in expected]
