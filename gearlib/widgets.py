@@ -220,14 +220,15 @@ class Explorer:
                       dpi: float = 80.0, icon_stylesheet: str | None = None) -> "StaticPlayer":
         """Precompute the figure over a grid of one control, for a page with no kernel.
 
-        Each value of ``values`` is set on ``self.controls[control]`` in
-        turn; the explorer redraws exactly as it does live (the same
+        For each value of ``values``, with the other controls as they are,
+        the explorer computes and draws exactly as it does live (the same
         :meth:`compute` and :meth:`draw`), and the figure, captioned with
         the control's value, becomes one frame of matplotlib's JavaScript
         animation player (:meth:`matplotlib.animation.Animation.to_jshtml`).
         In the static book, moving the player's slider shows the frames
-        with no kernel and no network.  The other controls keep their
-        current values; the control is set back afterwards.
+        with no kernel and no network.  No control is moved, and the figure
+        shows what it showed before once the frames are drawn.  Each frame
+        is computed once; a frame that cannot be made shows its message.
 
         Parameters
         ----------
@@ -268,27 +269,19 @@ class Explorer:
         if control not in self.controls:
             raise ValueError(f"control must be one of {sorted(self.controls)}; got {control!r}")
         slider = self.controls[control]
-        values = [float(v) for v in values]
         if len(values) < 2:
             raise ValueError(f"values must hold at least two {control} values for a player; got {values}")
         lo, hi = _control_range(slider)
         slack = 1e-9 * (hi - lo)  # round-off of a grid such as np.arange(0, 0.31, 0.05)
-        outside = [v for v in values if not lo - slack <= v <= hi + slack]
+        outside = [float(v) for v in values if not lo - slack <= float(v) <= hi + slack]
         if outside:
             raise ValueError(f"values of {control} must lie within its slider range [{lo:g}, {hi:g}]; got {outside}")
-        values = [min(max(v, lo), hi) for v in values]
+        kind = type(slider.value)  # int for an IntSlider, as the slider would hand it to compute
+        values = [kind(min(max(float(v), lo), hi)) for v in values]
 
-        original = self.values()
-        outcomes = []  # (result, message) of each frame, computed once
-        self._held = True  # set the control without redrawing; the figure is redrawn at the end
-        try:
-            for value in values:
-                slider.value = value
-                outcomes.append(self._attempt(self.values()))
-        finally:
-            for name, value in original.items():
-                self.controls[name].value = value
-            self._held = False
+        shown = (self.result, self.message)
+        current = self.values()
+        outcomes = [self._attempt(current | {control: value}) for value in values]  # each frame computed once
         limits = self._common_limits(outcomes) if shared_axes else {}
 
         label = slider.description.split("[")[0].strip()
@@ -316,7 +309,7 @@ class Explorer:
             self._show_output = True
             caption.remove()
             _set_grid_top(self.figure, grid, top)
-            self.update()
+            self._show(*shown)
         page = _REMOTE_ICON_LINK.sub("" if icon_stylesheet is None else f'<link rel="stylesheet" href="{html.escape(icon_stylesheet)}">', page)
         return StaticPlayer(page, control, tuple(values), tuple(message for _, message in outcomes))
 
@@ -444,7 +437,7 @@ class GeometryExplorer(Explorer):
     @property
     def pair(self) -> GearPair | None:
         """The pair drawn last, or None."""
-        return self.result
+        return None if self.result is None else self.result[0]
 
     def _on_pitch_system(self, change) -> None:
         pitch = self.controls["pitch"]
@@ -459,16 +452,18 @@ class GeometryExplorer(Explorer):
                 pitch.value = round(25.4 / old_value, 3)
                 pitch.description = "diametral pitch [1/in]"
 
-    def compute(self, v: dict) -> GearPair:
-        return pair_from_controls(
+    def compute(self, v: dict) -> tuple:
+        pair = pair_from_controls(
             v["teeth_pinion"], v["teeth_gear"], v["pitch_system"], v["pitch"],
             v["pressure_angle"], v["addendum"], v["shift_pinion"], v["shift_gear"],
         )
+        return pair, v["speed"]
 
-    def draw(self, pair: GearPair) -> str:
+    def draw(self, result) -> str:
+        pair, speed_rpm = result
         plotting.draw_meshing_cycle(self.axes["mesh"], pair)
         plotting.draw_contact_zones(self.axes["zones"], pair)
-        plotting.draw_sliding_velocity(self.axes["sliding"], pair, self.controls["speed"].value)
+        plotting.draw_sliding_velocity(self.axes["sliding"], pair, speed_rpm)
         return geometry_readout(pair)
 
 

@@ -269,3 +269,20 @@ def test_static_player_frames_share_axis_limits(stiffness):
         del stiffness._show
     # the frames are the last two draws before the final restore
     assert seen[-3] == pytest.approx(seen[-2])
+
+
+def test_static_player_frames_draw_their_own_value():
+    """Each frame is drawn with its own control value, not the slider's (which the player never moves)."""
+    explorer = geometry_explorer()
+    peaks = []
+    show = explorer._show
+
+    def spy(result, message):
+        show(result, message)
+        peaks.append(np.nanmax(np.abs(sliding_line(explorer).get_ydata())))
+
+    explorer._show = spy
+    explorer.static_player("speed", [1000.0, 2000.0, 4000.0], shared_axes=False)
+    frames = peaks[-4:-1]  # the three frames, then the restored figure
+    np.testing.assert_allclose(np.array(frames) / frames[0], [1.0, 2.0, 4.0], rtol=1e-12)
+    assert peaks[-1] == pytest.approx(frames[0] * explorer.controls["speed"].value / 1000.0)
