@@ -46,6 +46,11 @@ def toc_docnames(toc=TOC):
     return names
 
 
+def html_pages(html_root):
+    """Every HTML page of a build (not the sources or the static files), sorted."""
+    return sorted(p for p in html_root.rglob("*.html") if p.relative_to(html_root).parts[0] not in ("_sources", "_static"))
+
+
 def notebook_source(docname):
     """The notebook behind a toc document: an .ipynb, or a MyST-markdown notebook; else None."""
     ipynb = ROOT / f"{docname}.ipynb"

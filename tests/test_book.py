@@ -26,7 +26,7 @@ try:
 except ImportError:  # the browser test then skips, or fails in CI
     PlaywrightTimeout, sync_playwright = TimeoutError, None
 
-from conftest import BUILD, ROOT, notebook_source, toc_docnames
+from conftest import BUILD, ROOT, html_pages, notebook_source, toc_docnames
 
 DOCNAMES = toc_docnames()
 NOTEBOOK_DOCS = [name for name in DOCNAMES if notebook_source(name) is not None]
@@ -74,7 +74,7 @@ def elements(path):
 
 def built_pages(book):
     """Every HTML page of the built book (not the sources or the static files)."""
-    return sorted(p for p in book.html.rglob("*.html") if p.relative_to(book.html).parts[0] not in ("_sources", "_static"))
+    return html_pages(book.html)
 
 
 # --- the build --------------------------------------------------------------
@@ -88,9 +88,15 @@ def test_book_builds_with_warnings_as_errors(book):
     assert f"url={DOCNAMES[0]}.html" in (book.html / "index.html").read_text(encoding="utf-8")
 
 
+def notebook_calls(docname: str, call: str) -> bool:
+    """Whether the notebook behind a toc document has ``call`` in its source (False for a plain page)."""
+    source = notebook_source(docname)
+    return source is not None and call in source.read_text(encoding="utf-8")
+
+
 def builds_widgets(docname: str) -> bool:
     """Whether a chapter notebook builds an explorer (the discussion chapter has none)."""
-    return "_explorer(" in (ROOT / f"{docname}.ipynb").read_text(encoding="utf-8")
+    return notebook_calls(docname, "_explorer(")
 
 
 @pytest.mark.parametrize("docname", NOTEBOOK_DOCS)
@@ -245,8 +251,7 @@ PLAYERS_REPORT = """() => [...document.querySelectorAll('.animation')].map(playe
 
 def builds_players(docname: str) -> bool:
     """Whether a chapter notebook makes a precomputed player for the static book."""
-    source = notebook_source(docname)
-    return source is not None and ".static_player(" in source.read_text(encoding="utf-8")
+    return notebook_calls(docname, ".static_player(")
 
 
 def move_players(page) -> list:
@@ -370,7 +375,7 @@ def test_page_renders_offline_in_a_browser(chromium, served_book, book, docname)
         assert widgets["visible_sliders"] > 0, f"no slider shown: {widgets}"
         assert not widgets["clipped"], f"slider labels or values cut off, the widget is wider than the page: {widgets['clipped']}"
         assert images["shown"] > 0, "no figure shown in the chapter's cell outputs"
-    if docname in NOTEBOOK_DOCS and builds_players(docname):
+    if builds_players(docname):
         assert players, "the notebook makes a static player, but the page shows none"
     for player in players:
         assert "error" not in player, player.get("error")

@@ -29,7 +29,7 @@ from urllib.parse import unquote, urlsplit
 
 import pytest
 
-from conftest import ROOT
+from conftest import ROOT, html_pages
 
 REPORT = ROOT.parent / "shared" / "report"  # the report's text (README: "kept in ../shared/report/")
 FIGURE_INDEX = "book/figures.html"
@@ -93,11 +93,6 @@ def parse(path):
     return _parsed(path, stat.st_mtime_ns, stat.st_size)
 
 
-def pages(html_root):
-    """Every HTML page of a build (not the sources or the static files), sorted."""
-    skipped = ("_sources", "_static")
-    return sorted(p for p in html_root.rglob("*.html") if p.relative_to(html_root).parts[0] not in skipped)
-
 
 def link_problem(html_root, page, url):
     """Why a URL on a page does not resolve in the build, or None if it does or is not followed.
@@ -138,7 +133,7 @@ def broken_links(html_root):
     """Every relative link of the build that does not resolve, as "page: <tag> url -> reason"."""
     root = Path(html_root).resolve()
     broken = []
-    for page in pages(root):
+    for page in html_pages(root):
         for tag, url in parse(page).urls:
             reason = link_problem(root, page, url)
             if reason:
@@ -150,7 +145,7 @@ def external_links(html_root):
     """How many <a> links of the build point at http(s) URLs (not followed offline)."""
     root = Path(html_root).resolve()
     return sum(
-        1 for page in pages(root) for tag, url in parse(page).urls if tag == "a" and re.match(r"\s*https?:", url, re.I)
+        1 for page in html_pages(root) for tag, url in parse(page).urls if tag == "a" and re.match(r"\s*https?:", url, re.I)
     )
 
 
@@ -199,7 +194,7 @@ def page_sizes(html_root):
     """
     root = Path(html_root).resolve()
     sizes = []
-    for page in pages(root):
+    for page in html_pages(root):
         images = {
             Path(os.path.normpath(page.parent / unquote(urlsplit(url.strip()).path)))
             for tag, url in parse(page).urls
