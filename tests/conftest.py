@@ -121,6 +121,13 @@ def book():
 _BUILDS = []  # (seconds, output) of each build, for the summary
 
 
+def pytest_sessionstart(session):
+    """Compile the period map first (or load it from numba's cache), so that no timed test pays for it."""
+    from gearlib.dynamics.kernel import warm_up
+
+    warm_up()
+
+
 def pytest_terminal_summary(terminalreporter):
     """Say how long the book build took: it is most of `make test`'s time."""
     for seconds, output in _BUILDS:

@@ -149,7 +149,7 @@ def steady_state(
                 z0, iterations, converged = _shoot(solved, props, m, scale, tolerance, max_iterations, start, settling_periods)
             else:
                 z0, iterations, converged = _report_iteration(solved, props, m, start, 10 * max_iterations)
-            z_end, jac, (samples, ends) = _period(solved, props, z0, m, record=True)
+            z_end, jac, recording = _period(solved, props, z0, m, record=True)
             _require_finite(system, speed_rpm, "the periodic state", np.concatenate([z0, z_end, jac.ravel()]))
             residual = float(np.max(np.abs((z_end - z0)[:6]) / scale[:6]))
             multipliers = np.abs(np.linalg.eigvals(jac[:6, :6]))
@@ -165,7 +165,7 @@ def steady_state(
     stable = bool(np.all(multipliers < 1.0 + dynamics.STABILITY_TOLERANCE))
     if method == "shooting":
         converged = converged and residual < max(tolerance * 1e3, 1e-8)
-    response = _response(solved, speed_rpm, period, m, samples, np.array(ends), iterations, residual, converged, stable, method, z0)
+    response = _response(solved, speed_rpm, period, m, recording, iterations, residual, converged, stable, method, z0)
     if load_scale != 1.0:
         response = _rescaled(response, load_scale, system)
     _require_finite(
@@ -234,8 +234,8 @@ def _shoot(system, props, m, scale, tolerance, max_iterations, initial_state, se
     if initial_state is None:
         _, jac, _ = _period(system, props, np.eye(7)[6], m, linear_only=True)
         z = _affine_fixed_point(jac)
-        _, _, (samples, _) = _period(system, props, z, m, linear_only=True, record=True)
-        if min(s[0][X] for s in samples) > 0.0:
+        _, _, recording = _period(system, props, z, m, linear_only=True, record=True)
+        if recording.states[:, X].min() > 0.0:
             return z, 1, True
     else:
         z = np.array(initial_state, dtype=float)

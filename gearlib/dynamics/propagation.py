@@ -1,7 +1,8 @@
 """Exact propagators over a mesh period: per substep, and batched over intervals and speeds.
 
 :class:`_Propagators` holds the substep exponentials of each contact case and
-the work account of a solve; :func:`_period` advances one mesh period.  While
+the work account of a solve; :func:`_period` advances one mesh period (in
+the compiled :mod:`gearlib.dynamics.kernel`).  While
 the teeth stay in contact the period map is affine, and
 :func:`linear_steady_states` solves it for many speeds at once from one
 eigendecomposition per interval (:class:`_ContactEigenbasis`).
@@ -11,12 +12,14 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from typing import NamedTuple
 
 import numpy as np
 import scipy.linalg
 
 from .. import dynamics  # the package: its module settings are read at call time
-from .contact import CONTACT, SEPARATED, X, _mesh_load, _mode_of, _switching_step
+from .contact import BACK_SIDE, CONTACT, SEPARATED, X
+from .kernel import period_map
 from .response import _linear_response
 from .system import GearSystem, _generators, _load_scale, _scale
 
@@ -26,7 +29,14 @@ class _WorkCapReached(Exception):
 
 
 class _Propagators:
-    """Generators and substep exponentials of each interval, per contact case (lazy).
+    """Generators and substep propagators of every interval and contact case, for one substep ``dt``.
+
+    ``tables[mode, j]`` is ``exp(A_mode,j dt)``.  The in-contact ones come
+    from the system's eigenbasis (shared by every speed) where it is
+    accurate, the separated one is a single exponential (no mesh stiffness,
+    damping or friction acts, so every interval has the same generator), and
+    the rest are filled by the compiled period map when it first needs them
+    (``ready`` marks which are there).
 
     Also the work account of one solve: :meth:`charge` adds substeps and
     raises :class:`_WorkCapReached` beyond ``budget``.
@@ -34,49 +44,23 @@ class _Propagators:
 
     def __init__(self, system: GearSystem, dt: float, budget: float = math.inf):
         self.system, self.dt = system, dt
-        self._generators: dict[int, np.ndarray] = {}
-        self._cache: dict[int, np.ndarray] = {}
         self.budget, self.work, self.periods = budget, 0, 0
+        n = system.mesh.intervals
+        self.generators = _all_generators(system)
+        self.tables = np.zeros((3, n, 7, 7))
+        self.ready = np.zeros((3, n), dtype=bool)
+        basis = _contact_basis(system)
+        if basis is not None and BASIS_SUBSTEP_PHASE[0] <= basis.fastest_rate * dt <= BASIS_SUBSTEP_PHASE[1]:
+            self.tables[CONTACT] = basis.propagators(dt)
+            self.ready[CONTACT] = True
+        if np.all(np.isfinite(self.generators[SEPARATED, 0])):
+            self.tables[SEPARATED] = scipy.linalg.expm(self.generators[SEPARATED, 0] * dt)
+            self.ready[SEPARATED] = True
 
     def charge(self, substeps: int) -> None:
         if self.work + substeps > self.budget:
             raise _WorkCapReached
         self.work += substeps
-
-    def generator(self, mode: int) -> np.ndarray:
-        if mode not in self._generators:
-            self._generators[mode] = _generators(self.system, mode)
-        return self._generators[mode]
-
-    def __getitem__(self, mode: int) -> np.ndarray:
-        if mode not in self._cache:
-            basis = self._basis(mode)
-            if basis is not None:  # in contact: from the system's eigenbasis, shared by every speed
-                self._cache[mode] = basis.propagators(self.dt)
-            elif mode == SEPARATED:  # no mesh stiffness, damping or friction: one generator for every interval
-                generators = self.generator(mode)
-                self._cache[mode] = np.broadcast_to(scipy.linalg.expm(generators[0] * self.dt), generators.shape)
-            else:
-                self._cache[mode] = scipy.linalg.expm(self.generator(mode) * self.dt)
-        return self._cache[mode]
-
-    def partial(self, mode: int, j: int, tau: float) -> np.ndarray:
-        """Exponential of interval ``j``'s generator over a part ``tau`` of a substep."""
-        self.charge(dynamics.SWITCH_EXPONENTIAL_COST)
-        basis = self._basis(mode)
-        if basis is not None:
-            return basis.propagator(j, tau)
-        return scipy.linalg.expm(self.generator(mode)[j] * tau)
-
-
-    def _basis(self, mode: int) -> "_ContactEigenbasis | None":
-        """The in-contact eigenbasis where it is accurate for this substep (else None: matrix exponentials)."""
-        if mode != CONTACT:
-            return None
-        basis = _contact_basis(self.system)
-        if basis is None or not BASIS_SUBSTEP_PHASE[0] <= basis.fastest_rate * self.dt <= BASIS_SUBSTEP_PHASE[1]:
-            return None
-        return basis
 
 
 BASIS_SUBSTEP_PHASE = (1e-2, 1e3)
@@ -87,67 +71,80 @@ every natural frequency) it would swamp the motion; there, and far below,
 matrix exponentials are used. [-]"""
 
 
-def _contact_basis(system: GearSystem) -> "_ContactEigenbasis | None":
-    """The system's :class:`_ContactEigenbasis`, computed once and kept on the (frozen) system."""
-    cached = system.__dict__.get("_contact_basis", _NOT_COMPUTED)
+def _kept_on(system: GearSystem, name: str, compute):
+    """``compute(system)``, computed once and kept on the (frozen) system under ``name``."""
+    cached = system.__dict__.get(name, _NOT_COMPUTED)
     if cached is _NOT_COMPUTED:
-        cached = _ContactEigenbasis.of(system)
-        object.__setattr__(system, "_contact_basis", cached)
+        cached = compute(system)
+        object.__setattr__(system, name, cached)
     return cached
 
 
 _NOT_COMPUTED = object()
 
 
-def _period(system, props, z0, m, linear_only=False, record=False, jacobian=True):
-    """Advance one mesh period; return the end state, the Jacobian and samples.
+def _contact_basis(system: GearSystem) -> "_ContactEigenbasis | None":
+    """The system's :class:`_ContactEigenbasis` (speed-independent: computed once)."""
+    return _kept_on(system, "_contact_basis", lambda s: _ContactEigenbasis.of(s))
 
-    With ``record``, ``samples`` lists (state, contact case, mesh force) at
-    every substep start, and ``ends`` the mesh force at the end of each
-    interval (left limit, with that interval's stiffness).  Without
-    ``jacobian`` (plain time stepping) the returned Jacobian is None.  The
-    Jacobian is the product of the substeps' propagators, multiplied out
-    pairwise at the end (:func:`_product`) rather than one substep at a time.
+
+def _all_generators(system: GearSystem) -> np.ndarray:
+    """The generators of every contact case and interval, shape (3, n, 7, 7) (speed-independent: computed once). [1/s]"""
+    def compute(s):
+        with np.errstate(over="ignore", invalid="ignore"):
+            return np.stack([_generators(s, mode) for mode in (CONTACT, SEPARATED, BACK_SIDE)])
+    return _kept_on(system, "_generators", compute)
+
+
+class _Recording(NamedTuple):
+    """One recorded mesh period: at every substep start the state, contact case and mesh force; the force at each interval end."""
+
+    states: np.ndarray  # (n m, 7)
+    modes: np.ndarray  # (n m,)
+    loads: np.ndarray  # (n m,) [N]
+    end_loads: np.ndarray  # (n,) [N]: left limits, with each interval's own stiffness
+
+
+def _period(system, props, z0, m, linear_only=False, record=False, jacobian=True):
+    """Advance one mesh period; return the end state, the Jacobian (None without ``jacobian``) and a :class:`_Recording` (None without ``record``).
+
+    The substeps run in the compiled :func:`gearlib.dynamics.kernel.period_map`.
     """
     n = system.mesh.intervals
-    bh = system.backlash
     props.charge(n * m)
     props.periods += 1
-    z = z0.copy()
-    factors = [] if jacobian else None
-    samples, ends = ([], []) if record else (None, None)
-    tables = {}
-    for j in range(n):
-        for _ in range(m):
-            mode = CONTACT if linear_only else _mode_of(z[X], bh)
-            if record:
-                samples.append((z.copy(), mode, _mesh_load(system, j, z, mode)))
-            table = tables.get(mode)
-            if table is None:
-                table = tables[mode] = props[mode]
-            e = table[j]
-            z_next = e @ z
-            if not linear_only:
-                mode_next = _mode_of(z_next[X], bh)
-                if mode_next != mode and abs(mode_next - mode) == 1:
-                    z_next, e = _switching_step(props, j, z, z_next, mode, mode_next, bh)
-            z = z_next
-            if jacobian:
-                factors.append(e)
-        if record:
-            ends.append(_mesh_load(system, j, z, CONTACT if linear_only else _mode_of(z[X], bh)))
-    return z, _product(factors) if jacobian else None, (samples, ends) if record else None
+    states = np.empty((n * m if record else 0, 7))
+    modes = np.empty(n * m if record else 0, dtype=np.int64)
+    end_states = np.empty((n if record else 0, 7))
+    z, jac, work = period_map(
+        np.ascontiguousarray(z0, dtype=float), props.tables, props.ready, props.generators, int(m), float(props.dt),
+        float(system.backlash), bool(linear_only), bool(jacobian), bool(record), states, modes, end_states,
+        int(dynamics.TAYLOR_TERMS), SWITCH_REFINEMENTS, int(dynamics.SWITCH_EXPONENTIAL_COST),
+    )
+    props.charge(work)
+    recording = None
+    if record:
+        intervals = np.repeat(np.arange(n), m)
+        end_modes = np.full(n, CONTACT) if linear_only else _modes_of(end_states[:, X], system.backlash)
+        recording = _Recording(states, modes, _mesh_loads(system, intervals, states, modes), _mesh_loads(system, np.arange(n), end_states, end_modes))
+    return z, jac if jacobian else None, recording
 
 
-def _product(factors: list) -> np.ndarray:
-    """``factors[-1] @ ... @ factors[0]``, multiplied pairwise in batches (log2 of the count numpy calls)."""
-    stack = np.array(factors)
-    while len(stack) > 1:
-        if len(stack) % 2:
-            stack = np.concatenate([stack[1:-1:2] @ stack[0:-1:2], stack[-1:]])
-        else:
-            stack = stack[1::2] @ stack[0::2]
-    return stack[0]
+SWITCH_REFINEMENTS = 4
+"""Newton refinements of a switch instant on the Taylor series of the exact solution. [-]"""
+
+
+def _modes_of(x: np.ndarray, backlash: float) -> np.ndarray:
+    """:func:`gearlib.dynamics.contact._mode_of` of many deflections."""
+    return np.where(x > 0.0, CONTACT, np.where(x >= -backlash, SEPARATED, BACK_SIDE))
+
+
+def _mesh_loads(system: GearSystem, intervals: np.ndarray, states: np.ndarray, modes: np.ndarray) -> np.ndarray:
+    """Mesh force of each state in its interval and contact case (Eqs. III.3-III.10). [N]"""
+    x, v = states[:, X], states[:, 3 + X]
+    k = system.mesh.stiffness[intervals]
+    force = k * (x + np.where(modes == BACK_SIDE, system.backlash, 0.0)) + system.mesh_damping * v
+    return np.where(modes == SEPARATED, 0.0, force)
 
 
 # ---------------------------------------------------------------------------
@@ -271,7 +268,13 @@ def _linear_group(system, basis: _ContactEigenbasis, speeds: np.ndarray, m: int)
     lam, vec, inv, transfer = basis.eigenvalues, basis.vectors, basis.inverses, basis.transfer
     periods = 60.0 / (system.pinion_teeth * speeds)
     dt = periods / (n * m)  # (S,)
-    growth = np.exp(lam[None, :, :] * (m * dt)[:, None, None])  # (S, n, 7): each interval, whole
+    # exp(lambda k dt) for k = 0..m: powers of one substep's growth (a product is cheaper than an exponential)
+    steps = np.empty((speeds.size, n, m + 1, 7), dtype=complex)
+    steps[:, :, 0] = 1.0
+    steps[:, :, 1] = np.exp(lam[None, :, :] * dt[:, None, None])
+    for k in range(2, m + 1):
+        steps[:, :, k] = steps[:, :, k - 1] * steps[:, :, 1]
+    growth = steps[:, :, m]  # (S, n, 7): each interval, whole
     # Period map in modal coordinates: z_end = V_(n-1) G_(n-1) T_(n-1) ... T_1 G_0 V_0^-1 z0
     modal = growth[:, 0, :, None] * inv[0][None]
     for j in range(1, n):
@@ -288,10 +291,9 @@ def _linear_group(system, basis: _ContactEigenbasis, speeds: np.ndarray, m: int)
     w[:, 0] = z0 @ inv[0].T
     for j in range(1, n):
         w[:, j] = (growth[:, j - 1] * w[:, j - 1]) @ transfer[j].T
-    steps = np.exp(lam[None, :, None, :] * (np.arange(m + 1)[None, None, :, None] * dt[:, None, None, None]))  # (S, n, m+1, 7)
-    amplitude = steps * w[:, :, None, :]
-    x = np.einsum("snki,ni->snk", amplitude, vec[:, X, :]).real  # (S, n, m+1)
-    v = np.einsum("snki,ni->snk", amplitude, vec[:, 3 + X, :]).real
+    amplitude = steps * w[:, :, None, :]  # (S, n, m+1, 7)
+    xv = (amplitude @ vec[:, [X, 3 + X], :].transpose(0, 2, 1)[None]).real  # (S, n, m+1, 2): deflection and its rate
+    x, v = xv[..., 0], xv[..., 1]
     z_end = (vec[n - 1][None] @ (growth[:, n - 1] * w[:, n - 1])[..., None])[..., 0].real
     stiffness, damping = system.mesh.stiffness, system.mesh_damping
     force = stiffness[None, :, None] * x + damping * v  # (S, n, m+1)

@@ -115,13 +115,10 @@ class DynamicResponse:
         }
 
 
-def _response(system, speed_rpm, period, m, samples, ends, iterations, residual, converged, stable, method, z0):
-    """A :class:`DynamicResponse` from the recorded period of a substep solve (samples of state, case, force)."""
-    loads = np.array([s[2] for s in samples])
-    x = np.array([s[0][X] for s in samples])
-    modes = np.array([s[1] for s in samples])
-    return _build_response(system, speed_rpm, period, m, loads, x, ends, bool(np.any(modes == BACK_SIDE)),
-                           iterations, residual, converged, stable, method, z0)
+def _response(system, speed_rpm, period, m, recording, iterations, residual, converged, stable, method, z0):
+    """A :class:`DynamicResponse` from the recorded period of a substep solve (a ``propagation._Recording``)."""
+    return _build_response(system, speed_rpm, period, m, recording.loads, recording.states[:, X], recording.end_loads,
+                           bool(np.any(recording.modes == BACK_SIDE)), iterations, residual, converged, stable, method, z0)
 
 
 def _linear_response(system, speed_rpm, period, m, loads, deflection, ends, residual, multipliers, z0):

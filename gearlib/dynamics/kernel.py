@@ -1,0 +1,296 @@
+"""The period map, compiled: one mesh period of exact substeps, contact switches and the Jacobian.
+
+A separating orbit is found by Newton on the period map, and each map is
+``n m`` substeps (121 intervals x a few substeps for the report's system),
+each a 7 x 7 matrix-vector product, a contact test and, every substep, a
+7 x 7 product for the Jacobian.  In Python that loop costs about a
+millisecond a period, all of it interpreter overhead; compiled with numba
+it costs a few microseconds, so sweeps that separate cost little more than
+those that do not.
+
+The arithmetic is that of :mod:`gearlib.dynamics.contact`: the state is
+advanced by the exact propagator of each substep's contact case; a substep
+that ends in a neighbouring case is split at the crossing, located from the
+Hermite cubic of the deflection and refined by Newton steps on the Taylor
+series of the exact solution (bisection on the exact solution if that
+fails), and the Jacobian is carried across the switch by the saltation
+matrix.  Propagators of a contact case the caller has not supplied, and the
+part-substep propagators of a switch, are matrix exponentials
+(:func:`_expm`: scaling and squaring of a Taylor series).
+
+Every function here is pure and takes only numpy arrays and numbers, so
+that numba compiles it once and caches the machine code beside this file.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+from numba import njit
+
+from .contact import CONTACT, X, _mode_of
+
+
+@njit(cache=True)
+def _matvec(a, z, out):
+    for i in range(7):
+        s = 0.0
+        for k in range(7):
+            s += a[i, k] * z[k]
+        out[i] = s
+
+
+@njit(cache=True)
+def _matmul(a, b):
+    out = np.empty((7, 7))
+    for i in range(7):
+        for j in range(7):
+            s = 0.0
+            for k in range(7):
+                s += a[i, k] * b[k, j]
+            out[i, j] = s
+    return out
+
+
+@njit(cache=True)
+def _expm(a):
+    """``exp(a)`` of a 7 x 7 matrix: Taylor series of ``a / 2^s`` (``||a / 2^s||_1 <= 1/2``), squared ``s`` times.
+
+    Nineteen terms of the series leave a truncation error below
+    ``0.5^19 / 19! ~ 1e-23`` relative, far under rounding.  A matrix with a
+    non-finite entry gives NaN (the solver's finiteness check names the inputs).
+    """
+    norm = 0.0
+    for j in range(7):
+        column = 0.0
+        for i in range(7):
+            column += abs(a[i, j])
+        norm = max(norm, column)
+    if not math.isfinite(norm):  # an overflowed generator: the caller's finiteness check reports it
+        return np.full((7, 7), np.nan)
+    squarings = 0
+    if norm > 0.5:
+        squarings = int(math.ceil(math.log2(norm / 0.5)))
+    scaled = a / (2.0 ** squarings)
+    result = np.eye(7)
+    term = np.eye(7)
+    for k in range(1, 19):
+        term = _matmul(term, scaled) / k
+        result += term
+    for _ in range(squarings):
+        result = _matmul(result, result)
+    return result
+
+
+@njit(cache=True)
+def _cubic(a, b, c, d, s):
+    return ((a * s + b) * s + c) * s + d
+
+
+@njit(cache=True)
+def _first_root_in_unit_interval(a, b, c, d, fallback):
+    """The smallest root in [0, 1] of ``a s^3 + b s^2 + c s + d``, or ``fallback``.
+
+    The cubic's critical points split [0, 1] into monotone pieces; the first
+    piece whose ends change sign holds the root, found by bisection-safeguarded
+    Newton steps (the exact solution refines it next).
+    """
+    knots = np.empty(4)
+    count = 1
+    knots[0] = 0.0
+    disc = b * b - 3.0 * a * c
+    if a != 0.0 and disc >= 0.0:
+        r = math.sqrt(disc)
+        t1, t2 = (-b - r) / (3.0 * a), (-b + r) / (3.0 * a)
+        lo_t, hi_t = min(t1, t2), max(t1, t2)
+        if 0.0 < lo_t < 1.0:
+            knots[count] = lo_t
+            count += 1
+        if 0.0 < hi_t < 1.0:
+            knots[count] = hi_t
+            count += 1
+    elif a == 0.0 and b != 0.0 and 0.0 < -c / (2.0 * b) < 1.0:
+        knots[count] = -c / (2.0 * b)
+        count += 1
+    knots[count] = 1.0
+    count += 1
+    for piece in range(count - 1):
+        lo, hi = knots[piece], knots[piece + 1]
+        p_lo, p_hi = _cubic(a, b, c, d, lo), _cubic(a, b, c, d, hi)
+        if p_lo == 0.0:
+            return lo
+        if p_lo * p_hi > 0.0:
+            continue
+        s = lo if p_hi == p_lo else lo - p_lo * (hi - lo) / (p_hi - p_lo)
+        for _ in range(30):
+            value = _cubic(a, b, c, d, s)
+            if value == 0.0:
+                break
+            if (value > 0.0) == (p_lo > 0.0):
+                lo = s
+            else:
+                hi = s
+            slope = (3.0 * a * s + 2.0 * b) * s + c
+            step = s - value / slope if slope != 0.0 else 0.5 * (lo + hi)
+            s = step if lo < step < hi else 0.5 * (lo + hi)
+            if hi - lo < 1e-14:
+                break
+        return s
+    return fallback
+
+
+@njit(cache=True)
+def _switching_step(generator0, generator1, z, z_end, dt, target, taylor_terms, refinements, exponential_cost):
+    """A substep in which the contact case changes: locate the crossing, switch, finish.
+
+    Returns the end state, the substep's Jacobian (with the saltation matrix
+    ``S = I + (f+ - f-) e_x^T / x'`` at the switch) and the work done, in
+    substep equivalents (one per Newton refinement, ``exponential_cost`` per
+    matrix exponential).
+    """
+    x0, x1 = z[X] - target, z_end[X] - target
+    v0, v1 = z[3 + X] * dt, z_end[3 + X] * dt
+    a, b, c, d = 2 * x0 - 2 * x1 + v0 + v1, -3 * x0 + 3 * x1 - 2 * v0 - v1, v0, x0
+    tau = dt * _first_root_in_unit_interval(a, b, c, d, x0 / (x0 - x1) if x0 != x1 else 0.5)
+    tolerance = 1e-12 * max(abs(x0), abs(x1), abs(target), 1e-300)
+    # The Taylor series of x(tau) and x'(tau) from the Krylov vectors A^k z.
+    x_terms, v_terms = np.empty(taylor_terms), np.empty(taylor_terms)
+    vector, following = z.copy(), np.empty(7)
+    factorial = 1.0
+    for k in range(taylor_terms):
+        if k > 0:
+            factorial *= k
+            _matvec(generator0, vector, following)
+            vector[:] = following
+        x_terms[k], v_terms[k] = vector[X] / factorial, vector[3 + X] / factorial
+    work = 0
+    error = 0.0
+    for iteration in range(refinements + 1):
+        x, v, power = 0.0, 0.0, 1.0
+        for k in range(taylor_terms):
+            x += x_terms[k] * power
+            v += v_terms[k] * power
+            power *= tau
+        error = x - target
+        if iteration == refinements or abs(error) <= tolerance or v == 0.0:
+            break
+        work += 1
+        tau = min(max(tau - error / v, 0.0), dt)
+    if abs(error) > 1e-6 * max(abs(x0), abs(x1)):  # grazing or a poor start: bisect on the exact solution
+        lo, hi = 0.0, dt
+        side = x0 if x0 != 0.0 else -x1
+        trial = np.empty(7)
+        for _ in range(40):
+            mid = 0.5 * (lo + hi)
+            _matvec(_expm(generator0 * mid), z, trial)
+            work += exponential_cost
+            if (trial[X] - target) * side > 0.0:
+                lo = mid
+            else:
+                hi = mid
+        tau = hi
+    e1 = _expm(generator0 * tau)
+    z_star = np.empty(7)
+    _matvec(e1, z, z_star)
+    velocity = z_star[3 + X]
+    salt = np.eye(7)
+    if abs(velocity) > 0.0:
+        jump = np.empty(7)
+        _matvec(generator1 - generator0, z_star, jump)
+        for i in range(7):
+            salt[i, X] += jump[i] / velocity
+    e2 = _expm(generator1 * (dt - tau))
+    out = np.empty(7)
+    _matvec(e2, z_star, out)
+    return out, _matmul(_matmul(e2, salt), e1), work + 2 * exponential_cost
+
+
+@njit(cache=True)
+def period_map(z0, tables, ready, generators, m, dt, backlash, linear_only, jacobian, record,
+               states, modes, end_states, taylor_terms, refinements, exponential_cost):
+    """Advance one mesh period of ``n`` intervals x ``m`` substeps.
+
+    Parameters
+    ----------
+    z0 : ndarray, shape (7,)
+        Start state ``[y, y', 1]``.
+    tables : ndarray, shape (3, n, 7, 7)
+        Substep propagators of each contact case and interval; filled here
+        (from ``generators``) where ``ready`` is False, and marked ready.
+    ready : ndarray of bool, shape (3, n)
+    generators : ndarray, shape (3, n, 7, 7)
+        The augmented generators of each contact case. [1/s]
+    m : int
+        Substeps per interval.
+    dt : float
+        Substep duration. [s]
+    backlash : float
+        Backlash along the line of action. [m]
+    linear_only, jacobian, record : bool
+        Keep the drive flanks in contact throughout; form the Jacobian;
+        write ``states``/``modes`` at every substep start and
+        ``end_states`` at every interval end.
+    states : ndarray, shape (n m, 7); modes : ndarray of int, shape (n m,);
+    end_states : ndarray, shape (n, 7)
+        Outputs of ``record`` (untouched otherwise).
+    taylor_terms, refinements : int
+        Terms of the switch's Taylor series and its Newton refinements.
+    exponential_cost : int
+        Work of one matrix exponential, in substep equivalents.
+
+    Returns
+    -------
+    z_end : ndarray, shape (7,)
+    jac : ndarray, shape (7, 7)
+        ``d z_end / d z0`` (the identity when ``jacobian`` is False).
+    work : int
+        Substep equivalents spent on switches (beyond the ``n m`` substeps).
+    """
+    n = tables.shape[1]
+    z = z0.copy()
+    z_next = np.empty(7)
+    jac = np.eye(7)
+    work = 0
+    sample = 0
+    for j in range(n):
+        for _ in range(m):
+            mode = CONTACT if linear_only else _mode_of(z[X], backlash)
+            if record:
+                states[sample] = z
+                modes[sample] = mode
+            sample += 1
+            if not ready[mode, j]:
+                tables[mode, j] = _expm(generators[mode, j] * dt)
+                ready[mode, j] = True
+                work += exponential_cost
+            e = tables[mode, j]
+            _matvec(e, z, z_next)
+            if not linear_only:
+                mode_next = _mode_of(z_next[X], backlash)
+                if mode_next != mode and abs(mode_next - mode) == 1:
+                    target = 0.0 if (mode == CONTACT or mode_next == CONTACT) else -backlash
+                    z_next, e, cost = _switching_step(generators[mode, j], generators[mode_next, j], z, z_next, dt, target,
+                                                      taylor_terms, refinements, exponential_cost)
+                    work += cost
+            if jacobian:
+                jac = _matmul(e, jac)
+            z[:] = z_next
+        if record:
+            end_states[j] = z
+    return z, jac, work
+
+
+def warm_up() -> None:
+    """Compile (or load from numba's cache) :func:`period_map` now, on a one-interval problem.
+
+    The first compilation takes some seconds; later processes load the
+    cached machine code in well under a second.  Test sessions and worker
+    pools call this first, so that no timed call pays for it.
+    """
+    generators = np.zeros((3, 1, 7, 7))
+    generators[:, 0, X, 3 + X] = 1.0
+    z0 = np.zeros(7)
+    z0[X], z0[3 + X], z0[6] = 1.0, -1.0, 1.0
+    period_map(z0, np.zeros((3, 1, 7, 7)), np.zeros((3, 1), dtype=np.bool_), generators, 2, 1.5, 0.1, False, True, True,
+               np.empty((2, 7)), np.empty(2, dtype=np.int64), np.empty((1, 7)), 18, 4, 30)
