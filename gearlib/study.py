@@ -4,8 +4,11 @@ A sweep solves the periodic steady state at each speed with
 :func:`gearlib.dynamics.steady_state`, in order, each speed starting Newton
 from the previous speed's periodic state when the teeth separate
 (continuation); while they stay in contact every speed is one linear solve.
-Results come back as :class:`SweepResult` (and pandas tables through
-``to_frame``).
+A separating mesh is nonlinear, and near its resonances two stable periodic
+solutions can coexist: the sweep runs up and down (:data:`DIRECTIONS`),
+follows each branch, and finds the bands where they coexist and the jump
+speeds (:class:`Jump`).  Results come back as :class:`SweepResult` (and
+pandas tables through ``to_frame``).
 """
 
 from __future__ import annotations
@@ -52,6 +55,36 @@ class Peak:
 
 
 @dataclass(frozen=True)
+class Jump:
+    """A jump of one sweep branch between two neighbouring speeds of the sweep.
+
+    Attributes
+    ----------
+    speed_rpm : float
+        Midpoint of the two speeds. [rpm]
+    bracket_rpm : tuple of float
+        The last speed on the branch and the first after the jump, in the
+        sweep's direction. [rpm]
+    direction : {"up", "down"}
+        The sweep direction that jumps.
+    dynamic_factor_before, dynamic_factor_after : float
+        The branch's dynamic factor at the two speeds. [-]
+    """
+
+    speed_rpm: float
+    bracket_rpm: tuple[float, float]
+    direction: str
+    dynamic_factor_before: float
+    dynamic_factor_after: float
+
+
+COEXISTENCE_TOLERANCE = 1e-3
+"""Relative difference of the up and down branches' dynamic factors above which two periodic
+solutions coexist at a speed.  Outside a band both branches converge to the one orbit, and
+differ by the solver tolerance (about 1e-8). [-]"""
+
+
+@dataclass(frozen=True)
 class SweepResult:
     """Dynamic response over a range of speeds.
 
@@ -77,6 +110,17 @@ class SweepResult:
         False when the sweep was interrupted.
     label : str
         What the sweep is (e.g. "mesh_damping_ratio = 0.05").
+    direction : {"up", "down", "both"}
+        How it was swept.  For ``"both"`` the arrays above are the envelope:
+        at each speed the row of the branch with the larger dynamic factor
+        among the periodic (converged and stable) ones; :attr:`branch` says
+        which.
+    up, down : SweepResult or None
+        The two branches of a ``"both"`` sweep, on the same speeds.
+    initial_state : ndarray, shape (s, 7), or None
+        Each speed's periodic state ``[y, y', 1]`` at the start of a mesh
+        period (:attr:`DynamicResponse.initial_state`): a start for a
+        continuation or for an independent integration on the orbit.
     """
 
     speed_rpm: np.ndarray
@@ -91,6 +135,74 @@ class SweepResult:
     tooth_roll_angle: np.ndarray | None = field(default=None, repr=False)
     complete: bool = True
     label: str = ""
+    direction: str = "up"
+    up: SweepResult | None = field(default=None, repr=False)
+    down: SweepResult | None = field(default=None, repr=False)
+    initial_state: np.ndarray | None = field(default=None, repr=False)
+
+    @property
+    def dynamic_factor_up(self) -> np.ndarray | None:
+        """Dynamic factor of the branch swept up (None if not swept up). [-]"""
+        return self.up.dynamic_factor if self.up is not None else (self.dynamic_factor if self.direction == "up" else None)
+
+    @property
+    def dynamic_factor_down(self) -> np.ndarray | None:
+        """Dynamic factor of the branch swept down (None if not swept down). [-]"""
+        return self.down.dynamic_factor if self.down is not None else (self.dynamic_factor if self.direction == "down" else None)
+
+    @property
+    def branch(self) -> np.ndarray:
+        """Which branch each speed's row comes from: "up" or "down" (for one direction, that one)."""
+        if self.up is None or self.down is None:
+            return np.full(self.speed_rpm.size, self.direction)
+        from_down = (self.dynamic_factor == self.down.dynamic_factor) & (self.dynamic_factor != self.up.dynamic_factor)
+        return np.where(from_down, "down", "up")
+
+    @property
+    def coexistence(self) -> np.ndarray:
+        """Speeds where two different periodic solutions coexist: both branches converged and
+        stable, their dynamic factors more than :data:`COEXISTENCE_TOLERANCE` apart (relative)."""
+        if self.up is None or self.down is None:
+            return np.zeros(self.speed_rpm.size, dtype=bool)
+        up, down = self.up, self.down
+        periodic = up.converged & up.stable & down.converged & down.stable
+        apart = np.abs(up.dynamic_factor - down.dynamic_factor) > COEXISTENCE_TOLERANCE * np.maximum(up.dynamic_factor, down.dynamic_factor)
+        return periodic & apart
+
+    @property
+    def bands(self) -> list[tuple[float, float]]:
+        """Speed ranges ``(lowest, highest)`` of the sweep's speeds where two solutions coexist. [rpm]"""
+        order = np.argsort(self.speed_rpm, kind="stable")
+        both, speed = self.coexistence[order], self.speed_rpm[order]
+        bands, first = [], None
+        for k in range(speed.size):
+            if both[k] and first is None:
+                first = k
+            if first is not None and (k == speed.size - 1 or not both[k + 1]):
+                bands.append((float(speed[first]), float(speed[k])))
+                first = None
+        return bands
+
+    @property
+    def jumps(self) -> list[Jump]:
+        """The jumps of each branch where it leaves a coexistence band, in ascending speed.
+
+        Swept up, the branch followed through a band leaves it at the band's
+        top; swept down, at its bottom.  A band that reaches the end of the
+        speed range has no jump inside it.
+        """
+        if self.up is None or self.down is None:
+            return []
+        order = np.argsort(self.speed_rpm, kind="stable")
+        both, speed = self.coexistence[order], self.speed_rpm[order]
+        up, down = self.up.dynamic_factor[order], self.down.dynamic_factor[order]
+        jumps = []
+        for k in range(speed.size - 1):
+            if both[k] and not both[k + 1]:  # a band's top: the upward branch jumps
+                jumps.append(Jump(float(0.5 * (speed[k] + speed[k + 1])), (float(speed[k]), float(speed[k + 1])), "up", float(up[k]), float(up[k + 1])))
+            if not both[k] and both[k + 1]:  # a band's bottom: the downward branch jumps
+                jumps.append(Jump(float(0.5 * (speed[k] + speed[k + 1])), (float(speed[k + 1]), float(speed[k])), "down", float(down[k + 1]), float(down[k])))
+        return jumps
 
     @property
     def separated(self) -> np.ndarray:
@@ -138,14 +250,33 @@ class SweepResult:
         self.to_frame().to_csv(path, index=False)
 
     def to_dict(self) -> dict:
-        """The JSON ``sweep`` object (SI, units in the keys)."""
+        """The JSON ``sweep`` object (SI, units in the keys).
+
+        ``dynamic_factor`` is the envelope of the branches swept (the design
+        value); ``dynamic_factor_up`` and ``dynamic_factor_down`` are the
+        branches (null where not swept), ``jumps`` and
+        ``coexistence_bands_rpm`` where they differ.  Each peak says which
+        branch it lies on.
+        """
+        branch = self.branch
+        def listed(values):
+            return None if values is None else np.asarray(values).tolist()
+        def on(peak):
+            return str(branch[int(np.flatnonzero(self.speed_rpm == peak.speed_rpm)[0])])
         return {
             "speed_rpm": self.speed_rpm.tolist(),
+            "direction": self.direction,
             "dynamic_factor": self.dynamic_factor.tolist(),
+            "dynamic_factor_up": listed(self.dynamic_factor_up),
+            "dynamic_factor_down": listed(self.dynamic_factor_down),
             "separation": self.separated.tolist(),
             "converged": self.converged.tolist(),
+            "stable": self.stable.tolist(),
             "complete": self.complete,
-            "peaks": [{"speed_rpm": p.speed_rpm, "dynamic_factor": p.dynamic_factor, "kind": p.kind} for p in self.peaks],
+            "coexistence_bands_rpm": [list(band) for band in self.bands],
+            "jumps": [{"speed_rpm": j.speed_rpm, "bracket_rpm": list(j.bracket_rpm), "direction": j.direction,
+                       "dynamic_factor_before": j.dynamic_factor_before, "dynamic_factor_after": j.dynamic_factor_after} for j in self.jumps],
+            "peaks": [{"speed_rpm": p.speed_rpm, "dynamic_factor": p.dynamic_factor, "kind": p.kind, "branch": on(p)} for p in self.peaks],
         }
 
 
@@ -195,15 +326,35 @@ def check_speeds(speed_min: float, speed_max: float, points: int) -> np.ndarray:
     return np.linspace(speed_min, speed_max, int(points))
 
 
-def speed_sweep(system: GearSystem, speeds_rpm, *, progress: bool = False, label: str = "", **solver_options) -> SweepResult:
-    """Steady-state response at each speed, with continuation between speeds.
+DIRECTIONS = ("up", "down", "both")
+"""Directions of a speed sweep: continued upward, downward, or both ways."""
+
+
+def speed_sweep(system: GearSystem, speeds_rpm, *, direction: str = "both", progress: bool = False, label: str = "",
+                **solver_options) -> SweepResult:
+    """Steady-state response at each speed, continued along the speed axis, up, down or both ways.
+
+    A separating mesh is a nonlinear system, and near its resonances two
+    stable periodic solutions can coexist at one speed: a lower one reached
+    sweeping up and an upper one reached sweeping down (the jump phenomenon
+    of gear rigs).  Each direction follows one branch: its speeds are solved
+    in order, each starting Newton from the previous speed's periodic state
+    while the teeth separate (continuation); while they stay in contact a
+    speed is one linear solve (one batched solve for all of them).  A
+    continued orbit that is not periodic (not converged, or unstable by its
+    Floquet multipliers) is retried with longer settling, then afresh.
 
     Parameters
     ----------
     system : GearSystem
         The system.
     speeds_rpm : array_like
-        Speeds, ``> 0``, in the order they are solved. [rpm]
+        Speeds, ``> 0``; the results keep their order. [rpm]
+    direction : {"both", "up", "down"}
+        ``"up"`` solves in ascending speed, ``"down"`` in descending;
+        ``"both"`` (default) does both and returns the envelope of their
+        stable branches, with each branch in :attr:`SweepResult.up` and
+        :attr:`SweepResult.down`.
     progress : bool
         Show a tqdm progress bar.
     label : str
@@ -215,55 +366,117 @@ def speed_sweep(system: GearSystem, speeds_rpm, *, progress: bool = False, label
     -------
     SweepResult
         Interrupting (``KeyboardInterrupt``) returns the speeds finished so
-        far, with ``complete=False``.
+        far of the first branch, with ``complete=False``.
 
     Raises
     ------
     ValueError
-        For bad speeds, and where :func:`gearlib.dynamics.steady_state`
-        raises at a speed (its message names the speed and the values
-        responsible; the sweep's label is put in front).
+        For bad speeds or direction, and where
+        :func:`gearlib.dynamics.steady_state` raises at a speed (its message
+        names the speed and the values responsible; the sweep's label is put
+        in front).
     """
     speeds = np.atleast_1d(np.asarray(speeds_rpm, dtype=float))
     if speeds.size == 0 or np.any(~np.isfinite(speeds)) or np.any(speeds <= 0):
         raise ValueError(f"speeds must be > 0 rpm; got {speeds_rpm}")
-    iterator = speeds
+    if direction not in DIRECTIONS:
+        raise ValueError(f"direction must be one of {', '.join(map(repr, DIRECTIONS))}; got {direction!r}")
+    # The speeds whose teeth stay in contact: one batched linear solve for all of them, shared by both branches.
+    batched = solver_options.get("method", "shooting") == "shooting" and "initial_state" not in solver_options
+    linear = linear_steady_states(system, speeds, substeps=solver_options.get("substeps")) if batched else [None] * speeds.size
+    ascending = np.argsort(speeds, kind="stable")
+    orders = {"up": ascending, "down": ascending[::-1]}
+    bar = None
     if progress:
         from tqdm.auto import tqdm
 
-        iterator = tqdm(speeds, desc=label or "speed sweep", unit="speed", leave=False)
+        bar = tqdm(total=speeds.size * (2 if direction == "both" else 1), desc=label or "speed sweep", unit="speed", leave=False)
+    branches = {}
+    try:
+        for name in ("up", "down") if direction == "both" else (direction,):
+            responses, complete = _branch(system, speeds, orders[name], linear, solver_options, label, bar)
+            if not complete:
+                if not branches and not responses:
+                    raise KeyboardInterrupt("sweep interrupted before the first speed finished")
+                if not branches:  # the first branch, cut short: what it has, in the order solved
+                    return _sweep_result(responses, label, name, complete=False)
+                break  # the second branch, cut short: the first alone
+            branches[name] = _sweep_result([responses[k] for k in np.argsort(orders[name])], label, name)
+    finally:
+        if bar is not None:
+            bar.close()
+    if len(branches) == 1:
+        only = next(iter(branches.values()))
+        return only if direction != "both" else dataclasses.replace(only, complete=False)
+    return _envelope(branches["up"], branches["down"], label)
+
+
+def _branch(system, speeds, order, linear, solver_options, label, bar) -> tuple[list, bool]:
+    """One direction's responses, in the order ``order`` solves them, and whether it finished."""
     responses = []
-    previous = None
-    complete = True
-    # The speeds whose teeth stay in contact: one batched linear solve for all of them.
-    batched = solver_options.get("method", "shooting") == "shooting" and "initial_state" not in solver_options
-    linear = linear_steady_states(system, speeds, substeps=solver_options.get("substeps")) if batched else [None] * speeds.size
     try:
         with warnings.catch_warnings(), _one_blas_thread():
             warnings.simplefilter("ignore", ConvergenceWarning)  # reported in the result instead
-            for i, rpm in enumerate(iterator):
-                start = previous.initial_state if previous is not None and previous.separated else None
-                if start is None and linear[i] is not None:
-                    responses.append(linear[i])
-                    previous = linear[i]
-                    continue
+            for i in order:
+                rpm = speeds[i]
+                start = _predicted_start(responses, rpm)
                 try:
-                    response = steady_state(system, rpm, initial_state=start, **solver_options)
-                    if not response.periodic and start is not None and "settling_periods" not in solver_options:
-                        # continuation with one settling period did not land on a stable orbit: settle longer
-                        response = steady_state(system, rpm, initial_state=start, settling_periods=RETRY_SETTLING_PERIODS, **solver_options)
-                    if not response.converged and start is not None:  # continuation failed: start afresh
-                        response = steady_state(system, rpm, **solver_options)
+                    if start is None and linear[i] is not None:
+                        response = linear[i]
+                    else:
+                        response = steady_state(system, rpm, initial_state=start, **solver_options)
+                        if not response.periodic and start is not None:
+                            response = _retried(system, rpm, start, linear[i], response, solver_options)
                 except ValueError as exc:
                     if not label or type(exc) is not ValueError:  # keep subclasses (CaseError) as they are
                         raise
                     raise ValueError(f"{label}: {exc}") from exc
                 responses.append(response)
-                previous = response
+                if bar is not None:
+                    bar.update()
     except KeyboardInterrupt:
-        complete = False
-    if not responses:
-        raise KeyboardInterrupt("sweep interrupted before the first speed finished")
+        return responses, False
+    return responses, True
+
+
+def _predicted_start(responses: list, rpm: float) -> np.ndarray | None:
+    """Newton's start at ``rpm`` from the branch so far: None unless the last orbit separates.
+
+    After two separating orbits the start is extrapolated linearly in speed
+    (a secant predictor), which saves Newton steps; the previous orbit
+    itself otherwise.
+    """
+    if not responses or not responses[-1].separated:
+        return None
+    last = responses[-1]
+    if len(responses) < 2 or not responses[-2].separated or responses[-2].speed_rpm == last.speed_rpm:
+        return last.initial_state
+    before = responses[-2]
+    step = (rpm - last.speed_rpm) / (last.speed_rpm - before.speed_rpm)
+    if not 0.0 < step <= 2.0:  # not the next speed of an evenly stepped branch: no extrapolation
+        return last.initial_state
+    return last.initial_state + step * (last.initial_state - before.initial_state)
+
+
+def _retried(system, rpm, start, linear, continued, solver_options):
+    """A continued orbit that is not periodic: settle longer from the same start, or start afresh.
+
+    Where the branch being followed ends (a fold of the response curve),
+    Newton from the previous speed's orbit either finds no periodic solution
+    nearby, and a longer settling from the same start is tried first, or it
+    converges to the unstable orbit between the branches.  The attracting
+    solution is then the one reached from the static state (a jump).
+    """
+    if not continued.converged and "settling_periods" not in solver_options:
+        continued = steady_state(system, rpm, initial_state=start, settling_periods=RETRY_SETTLING_PERIODS, **solver_options)
+        if continued.periodic:
+            return continued
+    fresh = linear if linear is not None else steady_state(system, rpm, **solver_options)
+    return fresh if fresh.periodic or not continued.converged else continued
+
+
+def _sweep_result(responses, label, direction, complete=True) -> SweepResult:
+    """A one-direction :class:`SweepResult` from its responses, in the order given."""
     r0 = responses[0]
     tooth = None
     if all(r.tooth_load is not None for r in responses):
@@ -281,6 +494,37 @@ def speed_sweep(system: GearSystem, speeds_rpm, *, progress: bool = False, label
         tooth_roll_angle=r0.tooth_roll_angle,
         complete=complete,
         label=label,
+        direction=direction,
+        initial_state=np.array([r.initial_state for r in responses]),
+    )
+
+
+def _envelope(up: SweepResult, down: SweepResult, label: str) -> SweepResult:
+    """The two-way result: at each speed the row of the periodic branch with the larger dynamic factor.
+
+    Where neither branch is periodic (converged and stable) both compete;
+    the ``stable`` and ``converged`` flags then say so.
+    """
+    periodic_up, periodic_down = up.converged & up.stable, down.converged & down.stable
+    take_down = np.where(periodic_up == periodic_down, down.dynamic_factor > up.dynamic_factor, periodic_down)
+    def pick(a, b):
+        if a is None or b is None:
+            return None
+        mask = take_down.reshape((-1,) + (1,) * (np.ndim(a) - 1))
+        return np.where(mask, b, a)
+    return dataclasses.replace(
+        up,
+        dynamic_factor=pick(up.dynamic_factor, down.dynamic_factor),
+        dynamic_load=pick(up.dynamic_load, down.dynamic_load),
+        tooth_load=pick(up.tooth_load, down.tooth_load),
+        separation=pick(up.separation, down.separation),
+        converged=pick(up.converged, down.converged),
+        stable=pick(up.stable, down.stable),
+        initial_state=pick(up.initial_state, down.initial_state),
+        label=label,
+        direction="both",
+        up=up,
+        down=down,
     )
 
 

@@ -28,7 +28,8 @@ def system(case):
 
 @pytest.fixture(scope="module")
 def sweep(system):
-    return speed_sweep(system, np.linspace(500, 16000, 125))
+    """The upward sweep (the lower branch through a band of coexisting solutions): the report's curves."""
+    return speed_sweep(system, np.linspace(500, 16000, 125), direction="up")
 
 
 def test_peaks_of_the_baseline(sweep, system):
@@ -212,3 +213,90 @@ def test_batched_linear_solve_agrees_with_the_substep_solve(system, monkeypatch)
         np.testing.assert_allclose(fast.load_samples, slow.load_samples, rtol=0, atol=1e-9 * slow.static_load)
         assert fast.peak_factor == pytest.approx(slow.peak_factor, rel=1e-9)
         assert (fast.converged, fast.stable, fast.separated, fast.substeps) == (slow.converged, slow.stable, slow.separated, slow.substeps)
+
+
+# ---------------------------------------------------------------------------
+# Issue 14: the multi-valued response - both branches, their bands, jumps and envelope
+# ---------------------------------------------------------------------------
+
+
+@pytest.fixture(scope="module")
+def two_way(system):
+    """Both branches over the resonance region, on a 125-speed grid (about 60 rpm apart)."""
+    return speed_sweep(system, np.linspace(2500, 9000, 110), direction="both")
+
+
+def test_a_band_of_coexisting_solutions_below_the_main_resonance(two_way):
+    """A separating mesh softens: swept down, the response stays on an upper branch well below the
+    speed where the upward sweep jumps up (the jump phenomenon of gear rigs).  Measured (issue 14):
+    on nasa-baseline's computed stiffness, up 1.81 and down 4.89 at 5000 rpm."""
+    assert len(two_way.bands) >= 1
+    low, high = max(two_way.bands, key=lambda band: band[1] - band[0])
+    assert high - low > 500.0
+    inside = (two_way.speed_rpm >= low) & (two_way.speed_rpm <= high)
+    assert np.all(two_way.dynamic_factor_down[inside] > 1.2 * two_way.dynamic_factor_up[inside])
+    # each branch is a periodic (converged, Floquet-stable) solution throughout the band
+    for branch in (two_way.up, two_way.down):
+        assert branch.converged[inside].all() and branch.stable[inside].all()
+
+
+def test_branches_agree_outside_the_bands(two_way):
+    """Outside the bands there is one periodic solution, and both directions find it."""
+    outside = ~two_way.coexistence & two_way.up.converged & two_way.down.converged & two_way.up.stable & two_way.down.stable
+    assert outside.sum() > 50
+    np.testing.assert_allclose(two_way.dynamic_factor_up[outside], two_way.dynamic_factor_down[outside], rtol=1e-6)
+
+
+def test_envelope_is_never_below_either_periodic_branch(two_way):
+    periodic_up = two_way.up.converged & two_way.up.stable
+    periodic_down = two_way.down.converged & two_way.down.stable
+    assert np.all(two_way.dynamic_factor[periodic_up] >= two_way.dynamic_factor_up[periodic_up])
+    assert np.all(two_way.dynamic_factor[periodic_down] >= two_way.dynamic_factor_down[periodic_down])
+    # each envelope row is one branch's whole row, and `branch` says which
+    for k, name in enumerate(two_way.branch):
+        np.testing.assert_array_equal(two_way.dynamic_load[k], getattr(two_way, name).dynamic_load[k])
+
+
+def test_jumps_at_the_band_edges(two_way):
+    """Swept up, the branch jumps up at a band's top; swept down, it falls at the band's bottom."""
+    low, high = max(two_way.bands, key=lambda band: band[1] - band[0])
+    by_direction = {jump.direction: jump for jump in two_way.jumps if low <= jump.speed_rpm + 100 and jump.speed_rpm - 100 <= high}
+    up, down = by_direction["up"], by_direction["down"]
+    assert up.bracket_rpm[0] == high and up.bracket_rpm[1] > high
+    assert up.dynamic_factor_after > 1.2 * up.dynamic_factor_before
+    assert down.bracket_rpm[0] == low and down.bracket_rpm[1] < low
+    assert down.dynamic_factor_after < 0.8 * down.dynamic_factor_before
+    payload = two_way.to_dict()
+    assert {j["direction"] for j in payload["jumps"]} >= {"up", "down"}
+    assert payload["dynamic_factor"] == two_way.dynamic_factor.tolist()
+    assert payload["peaks"][0]["branch"] == "down"  # the design value lies on the upper (downward) branch
+
+
+def test_upper_branch_orbit_checked_by_an_independent_integration(system, two_way):
+    """The upper-branch orbit is a periodic solution of the equations (solve_ivp started on it stays on
+    it, to 1e-6) and an attracting one (started 2 % off it, the integration comes back towards it)."""
+    from gearlib.dynamics import reference_response
+
+    low, high = max(two_way.bands, key=lambda band: band[1] - band[0])
+    k = int(np.argmin(np.abs(two_way.speed_rpm - 0.5 * (low + high))))
+    rpm, orbit = two_way.speed_rpm[k], two_way.down.initial_state[k]
+    upper, lower = two_way.dynamic_factor_down[k], two_way.dynamic_factor_up[k]
+    on = reference_response(system, rpm, periods=4, initial_state=orbit).max() / system.transmitted_load
+    assert on == pytest.approx(upper, rel=1e-6)
+    off = orbit.copy()
+    off[:6] += 0.02 * (orbit[:6] - two_way.up.initial_state[k][:6])  # 2 % of the way towards the lower orbit
+    first = reference_response(system, rpm, periods=1, initial_state=off).max() / system.transmitted_load
+    later = reference_response(system, rpm, periods=12, initial_state=off).max() / system.transmitted_load
+    assert abs(later - upper) < 0.5 * abs(first - upper)
+    assert abs(later - upper) < 0.1 * (upper - lower)
+
+
+def test_one_direction_sweeps_and_bad_direction(system):
+    speeds = np.linspace(4000, 7000, 12)
+    up = speed_sweep(system, speeds[::-1], direction="up")  # solved ascending, returned in the order given
+    np.testing.assert_array_equal(up.speed_rpm, speeds[::-1])
+    assert up.direction == "up" and up.jumps == [] and up.bands == [] and up.dynamic_factor_down is None
+    both = speed_sweep(system, speeds[::-1])
+    np.testing.assert_allclose(both.up.dynamic_factor, up.dynamic_factor, rtol=1e-12)
+    with pytest.raises(ValueError, match="direction must be one of 'up', 'down', 'both'; got 'sideways'"):
+        speed_sweep(system, speeds, direction="sideways")

@@ -21,7 +21,7 @@ from .. import dynamics  # the package: its module settings are read at call tim
 from .contact import BACK_SIDE, CONTACT, SEPARATED, X
 from .kernel import period_map
 from .response import _linear_response
-from .system import GearSystem, _generators, _load_scale, _scale
+from .system import GearSystem, _generators, _kept_on, _load_scale, _scale
 
 
 class _WorkCapReached(Exception):
@@ -69,18 +69,6 @@ the eigenbasis.  Its error is about ``cond(V) eps`` against 1 (the size of a
 propagator), so over a substep that hardly moves the state (a speed far above
 every natural frequency) it would swamp the motion; there, and far below,
 matrix exponentials are used. [-]"""
-
-
-def _kept_on(system: GearSystem, name: str, compute):
-    """``compute(system)``, computed once and kept on the (frozen) system under ``name``."""
-    cached = system.__dict__.get(name, _NOT_COMPUTED)
-    if cached is _NOT_COMPUTED:
-        cached = compute(system)
-        object.__setattr__(system, name, cached)
-    return cached
-
-
-_NOT_COMPUTED = object()
 
 
 def _contact_basis(system: GearSystem) -> "_ContactEigenbasis | None":

@@ -8,13 +8,35 @@ from .contact import BACK_SIDE, CONTACT, SEPARATED, X, _mode_of
 from .system import GearSystem, _matrices, _mesh_vectors, _static_state
 
 
-def reference_response(system: GearSystem, speed_rpm: float, *, periods: int = 200, rtol: float = 1e-10):
-    """Integrate the same equations with ``scipy.integrate.solve_ivp`` from rest at the static state.
+def reference_response(system: GearSystem, speed_rpm: float, *, periods: int = 200, rtol: float = 1e-10,
+                       initial_state=None):
+    """Integrate the same equations with ``scipy.integrate.solve_ivp``, from the static state or a given state.
 
     A slow, independent check of :func:`steady_state`: the right-hand side
     is evaluated directly (no matrix exponentials), the contact case is
     chosen from the current deflection, and the integration runs ``periods``
-    mesh periods so the transients decay; the last period is returned.
+    mesh periods; the last period is returned.
+
+    From the static state (default) the transients must decay, and the
+    lightly damped shaft modes need many periods at low speed; and where
+    two stable solutions coexist, the static state reaches one of them.
+    Started on a computed orbit (``initial_state``, e.g.
+    :attr:`DynamicResponse.initial_state`), a few periods show whether the
+    orbit is a periodic solution of the equations and an attracting one: an
+    unstable orbit drifts away.
+
+    Parameters
+    ----------
+    system : GearSystem
+    speed_rpm : float
+        Pinion speed. [rpm]
+    periods : int
+        Mesh periods to integrate, ``>= 1``.
+    rtol : float
+        The integrator's relative tolerance. [-]
+    initial_state : array_like or None
+        ``[y, y', 1]`` (7 values) at the start of a mesh period, or None for
+        rest at the static state.
 
     Returns
     -------
@@ -58,7 +80,13 @@ def reference_response(system: GearSystem, speed_rpm: float, *, periods: int = 2
         h = hs[j] if mode == CONTACT else h0
         return np.concatenate([v, f0 - p @ y - q @ v - h * w])
 
-    z = _static_state(system)[:6]
+    if initial_state is None:
+        z = _static_state(system)[:6]
+    else:
+        z = np.asarray(initial_state, dtype=float)
+        if z.shape != (7,) or not np.all(np.isfinite(z)):
+            raise ValueError(f"initial_state must be 7 finite values (a DynamicResponse.initial_state); got {initial_state!r}")
+        z = z[:6].copy()
     dt_interval = period / n
     for _ in range(periods - 1):
         for j in range(n):  # restart at each stiffness step: the right-hand side jumps there

@@ -492,12 +492,33 @@ def _generators(system: GearSystem, mode: int):
 # ---------------------------------------------------------------------------
 
 
+def _kept_on(system: GearSystem, name: str, compute):
+    """``compute(system)``, computed once and kept on the (frozen) system under ``name``.
+
+    For the speed-independent parts of a solve (generators, eigenbasis,
+    static state), which every speed of a sweep shares.
+    """
+    cached = system.__dict__.get(name, _NOT_COMPUTED)
+    if cached is _NOT_COMPUTED:
+        cached = compute(system)
+        object.__setattr__(system, name, cached)
+    return cached
+
+
+_NOT_COMPUTED = object()
+
+
 def _static_state(system: GearSystem) -> np.ndarray:
     """Equilibrium under the mean loads: the average stiffness and the mean friction.
 
     Starting a transient here leaves the lightly damped shaft modes nearly
-    at rest, since the friction torques' mean is already balanced.
+    at rest, since the friction torques' mean is already balanced.  (Computed
+    once per system; a copy is returned.)
     """
+    return _kept_on(system, "_static", _solve_static_state).copy()
+
+
+def _solve_static_state(system: GearSystem) -> np.ndarray:
     b, f0, p, q, h0 = _matrices(system)
     h = _mesh_vectors(system, b, h0)
     stiff = p.copy()
