@@ -305,10 +305,11 @@ class Case:
         """Case summary in SI; every key carries its unit."""
         from . import __version__
 
-        from .dynamics import steady_state
+        from .study import solutions_at
 
         cycle = self.mesh_cycle()
         system = self.gear_system()
+        solutions = solutions_at(system, self.speed_rpm)
         return {
             "gearlib_version": __version__,
             "case": {"source": self.source, "title": self.title, "units": self.unit_system},
@@ -320,7 +321,7 @@ class Case:
                 "mesh_stiffness_N_per_m": self.modal_mesh_stiffness or system.mesh.mean,
                 **system.modal(self.modal_mesh_stiffness).to_dict(),
             },
-            "response": steady_state(system, self.speed_rpm).to_dict(),
+            "response": {**solutions.from_static.to_dict(), **solutions.to_dict()},
             "ratings": self.ratings_dict(),
             **({"sweep": self.sweep_dict()} if self.sweep else {}),
         }
@@ -1083,11 +1084,12 @@ def format_summary(case: Case, sweep: bool = True) -> str:
         f"  {'pinion body inertia':26s}{shafts['pinion_body']['inertia_kg_m2'] * inertia_scale:.5g} {inertia_unit} ({shafts['pinion_body']['given_by']})",
         f"  {'gear body inertia':26s}{shafts['gear_body']['inertia_kg_m2'] * inertia_scale:.5g} {inertia_unit} ({shafts['gear_body']['given_by']})",
     ]
-    from .dynamics import steady_state
+    from .study import solutions_at
 
     system = case.gear_system()
     modal = system.modal(case.modal_mesh_stiffness)
-    response = steady_state(system, case.speed_rpm)
+    solutions = solutions_at(system, case.speed_rpm)
+    response = solutions.from_static
     k_modal = case.modal_mesh_stiffness or system.mesh.mean
     lines += [
         "",
@@ -1101,6 +1103,9 @@ def format_summary(case: Case, sweep: bool = True) -> str:
         f"  {'solver':26s}{response.method}, {response.iterations} period map(s), residual {response.residual:.1e}"
         + ("" if response.periodic else "  NOT PERIODIC"),
     ]
+    for other, how in solutions.others:
+        lines.append(f"  {'another stable solution':26s}{other.dynamic_factor:.4f}  (reached {how}): two solutions coexist at this speed; "
+                     f"the larger, {solutions.design.dynamic_factor:.4f}, is the design value")
     if case.given_units:
         lines += ["", "values given with their own units, as read (SI):"]
         for location, text, si, unit in case.given_units:
@@ -1118,7 +1123,11 @@ def _sweep_summary(case: Case) -> list[str]:
     runs = result.items() if isinstance(result, dict) else [(None, result)]
     for value, sweep in runs:
         label = "" if value is None else f"{spec['parameter']} = {value:.4g} (SI): "
-        peaks = ", ".join(f"{p.kind} peak {p.dynamic_factor:.3f} at {p.speed_rpm:.0f} rpm" for p in sweep.peaks) or "no resonance peak"
+        branch = sweep.branch
+        def on(peak):
+            name = branch[int(np.flatnonzero(sweep.speed_rpm == peak.speed_rpm)[0])]
+            return "" if sweep.direction != "both" or name == "both" else f" ({'upper' if name == 'down' else 'lower'} branch, swept {name})"
+        peaks = ", ".join(f"{p.kind} peak {p.dynamic_factor:.3f} at {p.speed_rpm:.0f} rpm{on(p)}" for p in sweep.peaks) or "no resonance peak"
         worst = int(np.argmax(sweep.dynamic_factor))
         separated = np.asarray(sweep.separated)
         lines.append(
@@ -1126,4 +1135,9 @@ def _sweep_summary(case: Case) -> list[str]:
             + (f"; teeth separate at {int(separated.sum())} of {separated.size} speeds" if separated.any() else "")
             + ("" if sweep.complete else "; INCOMPLETE")
         )
+        for low, high in sweep.bands:
+            lines.append(f"    two stable solutions coexist at {low:.0f}-{high:.0f} rpm (the dynamic factor above is their envelope)")
+        for jump in sweep.jumps:
+            lines.append(f"    swept {jump.direction}, the response jumps near {jump.speed_rpm:.0f} rpm: dynamic factor "
+                         f"{jump.dynamic_factor_before:.3f} -> {jump.dynamic_factor_after:.3f}")
     return lines

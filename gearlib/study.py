@@ -152,11 +152,14 @@ class SweepResult:
 
     @property
     def branch(self) -> np.ndarray:
-        """Which branch each speed's row comes from: "up" or "down" (for one direction, that one)."""
+        """Which branch each speed's row comes from: "up" or "down" where two solutions coexist
+        (or only one branch is periodic), "both" where both find the one solution; for a
+        one-direction sweep, its direction."""
         if self.up is None or self.down is None:
             return np.full(self.speed_rpm.size, self.direction)
-        from_down = (self.dynamic_factor == self.down.dynamic_factor) & (self.dynamic_factor != self.up.dynamic_factor)
-        return np.where(from_down, "down", "up")
+        periodic_up, periodic_down = self.up.converged & self.up.stable, self.down.converged & self.down.stable
+        one = periodic_up & periodic_down & ~self.coexistence
+        return np.where(one, "both", np.where(_takes_down(self.up, self.down), "down", "up"))
 
     @property
     def coexistence(self) -> np.ndarray:
@@ -439,6 +442,88 @@ def _branch(system, speeds, order, linear, solver_options, label, bar) -> tuple[
     return responses, True
 
 
+@dataclass(frozen=True)
+class Solutions:
+    """The periodic solutions found at one speed (:func:`solutions_at`).
+
+    Attributes
+    ----------
+    from_static : DynamicResponse
+        The solution :func:`gearlib.dynamics.steady_state` reaches from the static state.
+    others : tuple of (DynamicResponse, str)
+        Other periodic (converged, stable) solutions, each with how it was
+        reached (e.g. "sweeping down from 9000 rpm").
+    """
+
+    from_static: object
+    others: tuple = ()
+
+    @property
+    def coexisting(self) -> bool:
+        """Whether more than one periodic solution was found."""
+        return bool(self.others)
+
+    @property
+    def design(self):
+        """The periodic solution with the largest dynamic factor (the design value)."""
+        candidates = [self.from_static] if self.from_static.periodic or not self.others else []
+        return max(candidates + [r for r, _ in self.others], key=lambda r: r.dynamic_factor)
+
+    def to_dict(self) -> dict:
+        """``other_solutions`` of the JSON ``response`` object."""
+        return {
+            "coexisting_solutions": self.coexisting,
+            "other_solutions": [{"dynamic_factor": r.dynamic_factor, "reached_by": how, "separation": bool(r.separated),
+                                 "stable": bool(r.stable), "converged": bool(r.converged)} for r, how in self.others],
+        }
+
+
+SOLUTION_SEARCH_SPAN = (0.5, 2.0)
+"""Speeds, as multiples of the speed asked, from which :func:`solutions_at` sweeps up and down to it. [-]"""
+SOLUTION_SEARCH_POINTS = 40
+"""Speeds of each of those sweeps (about 1-4 % of the speed apart). [-]"""
+
+
+def solutions_at(system: GearSystem, speed_rpm: float, **solver_options) -> Solutions:
+    """The periodic solutions at one speed: from the static state, and by sweeping up and down to it.
+
+    Inside a band of coexisting solutions the static state reaches one of
+    them; the other is found by following its branch: sweeping up from
+    ``0.5 x`` the speed and down from ``2 x`` (:data:`SOLUTION_SEARCH_SPAN`,
+    :data:`SOLUTION_SEARCH_POINTS` speeds each), as a rig run up or down to
+    that speed would.  Solutions whose dynamic factors differ by more than
+    :data:`COEXISTENCE_TOLERANCE` (relative) are distinct.
+
+    Parameters
+    ----------
+    system : GearSystem
+    speed_rpm : float
+        Pinion speed, ``> 0``. [rpm]
+    **solver_options
+        Passed to :func:`gearlib.dynamics.steady_state`.
+
+    Returns
+    -------
+    Solutions
+    """
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", ConvergenceWarning)
+        from_static = steady_state(system, speed_rpm, **solver_options)
+    found = [from_static]
+    others = []
+    for name, factor in (("up", SOLUTION_SEARCH_SPAN[0]), ("down", SOLUTION_SEARCH_SPAN[1])):
+        speeds = np.linspace(factor * speed_rpm, speed_rpm, SOLUTION_SEARCH_POINTS)
+        order = np.argsort(speeds) if name == "up" else np.argsort(speeds)[::-1]
+        linear = linear_steady_states(system, speeds, substeps=solver_options.get("substeps"))
+        responses, _ = _branch(system, speeds, order, linear, solver_options, "", None)
+        reached = responses[-1]
+        if reached.periodic and all(abs(reached.dynamic_factor - r.dynamic_factor) > COEXISTENCE_TOLERANCE * max(reached.dynamic_factor, r.dynamic_factor)
+                                    for r in found):
+            found.append(reached)
+            others.append((reached, f"sweeping {name} from {factor * speed_rpm:.0f} rpm"))
+    return Solutions(from_static, tuple(others))
+
+
 def _predicted_start(responses: list, rpm: float) -> np.ndarray | None:
     """Newton's start at ``rpm`` from the branch so far: None unless the last orbit separates.
 
@@ -499,14 +584,19 @@ def _sweep_result(responses, label, direction, complete=True) -> SweepResult:
     )
 
 
+def _takes_down(up: SweepResult, down: SweepResult) -> np.ndarray:
+    """Where the envelope takes the downward branch's row: the larger dynamic factor among the periodic branches."""
+    periodic_up, periodic_down = up.converged & up.stable, down.converged & down.stable
+    return np.where(periodic_up == periodic_down, down.dynamic_factor > up.dynamic_factor, periodic_down)
+
+
 def _envelope(up: SweepResult, down: SweepResult, label: str) -> SweepResult:
     """The two-way result: at each speed the row of the periodic branch with the larger dynamic factor.
 
     Where neither branch is periodic (converged and stable) both compete;
     the ``stable`` and ``converged`` flags then say so.
     """
-    periodic_up, periodic_down = up.converged & up.stable, down.converged & down.stable
-    take_down = np.where(periodic_up == periodic_down, down.dynamic_factor > up.dynamic_factor, periodic_down)
+    take_down = _takes_down(up, down)
     def pick(a, b):
         if a is None or b is None:
             return None

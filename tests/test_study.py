@@ -252,9 +252,12 @@ def test_envelope_is_never_below_either_periodic_branch(two_way):
     periodic_down = two_way.down.converged & two_way.down.stable
     assert np.all(two_way.dynamic_factor[periodic_up] >= two_way.dynamic_factor_up[periodic_up])
     assert np.all(two_way.dynamic_factor[periodic_down] >= two_way.dynamic_factor_down[periodic_down])
-    # each envelope row is one branch's whole row, and `branch` says which
+    # each envelope row is one branch's whole row, and `branch` says which ("both": they agree)
     for k, name in enumerate(two_way.branch):
-        np.testing.assert_array_equal(two_way.dynamic_load[k], getattr(two_way, name).dynamic_load[k])
+        rows = [two_way.up.dynamic_load[k], two_way.down.dynamic_load[k]] if name == "both" else [getattr(two_way, name).dynamic_load[k]]
+        assert any(np.array_equal(two_way.dynamic_load[k], row) for row in rows)
+        if name == "both":
+            np.testing.assert_allclose(rows[0], rows[1], rtol=1e-6)
 
 
 def test_jumps_at_the_band_edges(two_way):
