@@ -1079,7 +1079,7 @@ def figure_mode_shapes(modal) -> Figure:
     return fig
 
 
-def draw_dynamic_load(ax, responses, static_cycle=None, per_tooth: bool = True):
+def draw_dynamic_load(ax, responses, static_cycle=None, per_tooth: bool = True, labels=None):
     """Dynamic load against roll angle at several speeds (Figure III.3).
 
     Parameters
@@ -1093,13 +1093,16 @@ def draw_dynamic_load(ax, responses, static_cycle=None, per_tooth: bool = True):
     per_tooth : bool
         Plot one tooth pair's load from A to D (the report's quantity); else
         the total mesh force over one cycle.
+    labels : sequence of str or None
+        Legend labels, default the speed and dynamic factor of each.
     """
     scale = 1 / 4.4482216152605  # N -> lb
-    for r in responses:
+    labels = labels or [f"{r.speed_rpm:g} rpm (DF {r.dynamic_factor:.2f})" for r in responses]
+    for r, label in zip(responses, labels):
         roll = np.degrees(r.tooth_roll_angle if per_tooth else r.roll_angle)
         load = (r.tooth_load if per_tooth else r.dynamic_load) * scale
         separated = r.tooth_separation if per_tooth else r.separation
-        (line,) = ax.plot(roll, load, lw=1.6, label=f"{r.speed_rpm:g} rpm (DF {r.dynamic_factor:.2f})")
+        (line,) = ax.plot(roll, load, lw=1.6, label=label)
         if separated.any():
             ax.plot(roll[separated], load[separated], "x", color=line.get_color(), ms=5)
     if static_cycle is not None:
@@ -1130,16 +1133,47 @@ def figure_dynamic_load(responses, static_cycle=None) -> Figure:
 # ---------------------------------------------------------------------------
 
 
-def figure_dynamic_factor(sweep, critical_speeds=None) -> Figure:
-    """Figure III.4 (reproduced): dynamic factor against speed, resonances marked."""
+def draw_branches(ax, sweep, color="C0", label="gearlib", lw=2.0, separation=True, down_color=None):
+    """Dynamic factor against speed: each branch of a two-way sweep, and its jumps.
+
+    The branch swept up is drawn solid; where the branch swept down differs
+    from it (a band of coexisting solutions) that one is drawn dashed; each
+    jump is a vertical arrow from the branch's last dynamic factor to the
+    one it lands on.  A one-direction sweep is one solid line.  With
+    ``separation``, a tick along the bottom marks each speed where the teeth
+    separate (on the envelope).
+    """
+    down_color = down_color or color
+    order = np.argsort(sweep.speed_rpm, kind="stable")
+    speed = sweep.speed_rpm[order]
+    if sweep.up is None or sweep.down is None:
+        ax.plot(speed, sweep.dynamic_factor[order], color=color, lw=lw, label=label)
+    else:
+        ax.plot(speed, sweep.up.dynamic_factor[order], color=color, lw=lw, label=f"{label}, swept up")
+        apart = sweep.coexistence[order]
+        if apart.any():
+            ax.plot(speed, np.where(apart, sweep.down.dynamic_factor[order], np.nan), color=down_color, lw=lw, ls="--",
+                    label=f"{label}, swept down (where it differs)")
+        for jump in sweep.jumps:
+            ax.annotate("", xy=(jump.speed_rpm, jump.dynamic_factor_after), xytext=(jump.speed_rpm, jump.dynamic_factor_before),
+                        arrowprops=dict(arrowstyle="-|>", color=color if jump.direction == "up" else down_color, lw=1.0, shrinkA=0, shrinkB=0))
+    if separation:
+        sep = sweep.separated
+        ax.plot(sweep.speed_rpm[sep], np.full(int(sep.sum()), 0.02), "|", color="C3", ms=6, transform=ax.get_xaxis_transform(),
+                label="teeth separate (envelope)")
+
+
+def figure_dynamic_factor(sweep, critical_speeds=None, title: str | None = None) -> Figure:
+    """Figure III.4 (reproduced): dynamic factor against speed, both branches, the jumps and the resonances marked."""
     fig, ax = plt.subplots(figsize=(8, 4.6), layout="constrained")
-    ax.plot(sweep.speed_rpm, sweep.dynamic_factor, color="C0", lw=2, label="gearlib")
-    sep = sweep.separated
-    ax.plot(sweep.speed_rpm[sep], sweep.dynamic_factor[sep], "x", color="C3", ms=4, label="teeth separate")
+    draw_branches(ax, sweep, down_color="C1")
+    branch = sweep.branch
     for peak in sweep.peaks:
         if peak.kind in ("main", "parametric"):
+            on = branch[int(np.flatnonzero(sweep.speed_rpm == peak.speed_rpm)[0])]
+            where = {"down": ", swept down", "up": ", swept up"}.get(on, "") if sweep.direction == "both" else ""
             ax.annotate(
-                f"{peak.kind} resonance\n{peak.speed_rpm:.0f} rpm, DF {peak.dynamic_factor:.2f}",
+                f"{peak.kind} resonance{where}\n{peak.speed_rpm:.0f} rpm, DF {peak.dynamic_factor:.2f}",
                 (peak.speed_rpm, peak.dynamic_factor), xytext=(12, 8), textcoords="offset points", fontsize=8,
                 arrowprops=dict(arrowstyle="-", color="0.4"),
             )
@@ -1150,9 +1184,9 @@ def figure_dynamic_factor(sweep, critical_speeds=None) -> Figure:
                 ax.annotate(f"critical {n:.0f} rpm", (n, 1.0), xycoords=("data", "axes fraction"), xytext=(2, -12), textcoords="offset points", fontsize=8, color="0.4")
     ax.set_xlabel("pinion speed [rpm]")
     ax.set_ylabel("dynamic factor (dynamic / static load)")
-    ax.set_ylim(bottom=0)
+    ax.set_ylim(bottom=0, top=1.15 * float(np.nanmax(sweep.dynamic_factor)))
     ax.legend(fontsize=8, loc="upper right")
-    fig.suptitle("Figure III.4 (reproduced): dynamic load response against speed", fontsize=11)
+    fig.suptitle(title or "Figure III.4 (reproduced): dynamic load response against speed", fontsize=11)
     return fig
 
 

@@ -924,7 +924,9 @@ class DynamicsExplorer(Explorer):
 
     Controls: ``speed`` [rpm], ``load`` [lbf], ``mesh_damping`` (ratio) and
     ``backlash`` [in].  :attr:`response` is the
-    :class:`gearlib.dynamics.DynamicResponse` drawn last.
+    :class:`gearlib.dynamics.DynamicResponse` drawn last (the one reached
+    from the static state); inside a band of coexisting solutions the other
+    stable one (:func:`gearlib.study.solutions_at`) is drawn beside it.
     """
 
     may_be_slow = True  # one steady state: 0.01-0.1 s, seconds at a low damping ratio on a busy machine
@@ -953,7 +955,8 @@ class DynamicsExplorer(Explorer):
         return None if self.result is None else self.result[0]
 
     def compute(self, v: dict):
-        from .dynamics import ConvergenceWarning, steady_state
+        from .dynamics import ConvergenceWarning
+        from .study import solutions_at
 
         case = dataclasses.replace(
             self.case,
@@ -966,15 +969,18 @@ class DynamicsExplorer(Explorer):
             warnings.simplefilter("always")
             system = case.gear_system()
             static = case.mesh_cycle()
-            response = steady_state(system, v["speed"])
+            solutions = solutions_at(system, v["speed"])
         notes = sorted({str(c.message) for c in caught if issubclass(c.category, ConvergenceWarning)})
-        return response, static, notes
+        return solutions.from_static, static, notes, solutions
 
     def draw(self, result) -> str:
-        response, static, notes = result
-        plotting.draw_dynamic_load(self.axes["load"], [response], static)
+        response, static, notes, solutions = result
+        labels = [f"{response.speed_rpm:g} rpm, from the static state (DF {response.dynamic_factor:.2f})"]
+        labels += [f"other stable solution, {how} (DF {other.dynamic_factor:.2f})" for other, how in solutions.others]
+        plotting.draw_dynamic_load(self.axes["load"], [response] + [other for other, _ in solutions.others], static, labels=labels)
         rows = [
             ("dynamic factor", f"{response.dynamic_factor:.3f}"),
+            *[("other stable solution", f"DF {other.dynamic_factor:.3f}") for other, _ in solutions.others],
             ("teeth separate", "yes" if response.separated else "no"),
             ("back flanks strike", "yes" if response.back_side_contact else "no"),
             ("solver", f"{response.method}, {response.iterations} period map(s)"),
@@ -1191,16 +1197,15 @@ class StudyExplorer(SweepingExplorer):
     def draw(self, result) -> str:
         ax = self.axes["sweep"]
         base, sweep, calls = result
-        ax.plot(base.speed_rpm, base.dynamic_factor, color="0.5", lw=1.2, ls="--", label="base case")
-        ax.plot(sweep.speed_rpm, sweep.dynamic_factor, color="C0", lw=2, label=sweep.label)
-        sep = sweep.separated
-        ax.plot(sweep.speed_rpm[sep], sweep.dynamic_factor[sep], "x", color="C3", ms=4, label="teeth separate")
+        plotting.draw_branches(ax, base, color="0.6", label="base case", lw=1.2, separation=False)
+        plotting.draw_branches(ax, sweep, color="C0", label=sweep.label)
         ax.set_xlabel("pinion speed [rpm]")
         ax.set_ylabel("dynamic factor")
         ax.set_ylim(bottom=0)
         ax.legend(fontsize=8, loc="upper right")
         rows = [(p.kind + " resonance", f"{p.speed_rpm:.0f} rpm, DF {p.dynamic_factor:.3f}") for p in sweep.peaks if p.kind != "other"]
-        rows.append(("speeds solved", f"{sweep.speed_rpm.size} ({int((~sweep.converged).sum())} not converged)"))
+        rows += [("two solutions", f"{low:.0f}-{high:.0f} rpm") for low, high in sweep.bands]
+        rows.append(("speeds solved", f"{sweep.speed_rpm.size}{' x 2 directions' if sweep.direction == 'both' else ''} ({int((~sweep.converged).sum())} not converged)"))
         rows.append(self._solver_row(calls))
         body = "".join(f"<tr><td>{a}</td><td style='text-align:right'>{b}</td></tr>" for a, b in rows)
         return f"<table class='gearlib-readout'>{body}</table>"
