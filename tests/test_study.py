@@ -303,3 +303,19 @@ def test_one_direction_sweeps_and_bad_direction(system):
     np.testing.assert_allclose(both.up.dynamic_factor, up.dynamic_factor, rtol=1e-12)
     with pytest.raises(ValueError, match="direction must be one of 'up', 'down', 'both'; got 'sideways'"):
         speed_sweep(system, speeds, direction="sideways")
+
+
+def test_a_single_speed_inside_a_band_reports_both_solutions(system, two_way):
+    from gearlib.study import solutions_at
+
+    low, high = max(two_way.bands, key=lambda band: band[1] - band[0])
+    k = int(np.argmin(np.abs(two_way.speed_rpm - 0.5 * (low + high))))
+    inside = solutions_at(system, two_way.speed_rpm[k])
+    assert inside.coexisting and len(inside.others) == 1
+    other, how = inside.others[0]
+    assert how.startswith("sweeping down from")
+    assert other.dynamic_factor == pytest.approx(two_way.dynamic_factor_down[k], rel=1e-6)
+    assert inside.from_static.dynamic_factor == pytest.approx(two_way.dynamic_factor_up[k], rel=1e-6)
+    assert inside.design is other and inside.to_dict()["other_solutions"][0]["dynamic_factor"] == other.dynamic_factor
+    outside = solutions_at(system, 0.5 * low)
+    assert not outside.coexisting and outside.design is outside.from_static
