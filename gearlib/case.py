@@ -29,6 +29,7 @@ See :mod:`gearlib.units` for the meaning of bare numbers.
 from __future__ import annotations
 
 import difflib
+import functools
 import importlib.resources
 import os
 import stat
@@ -77,7 +78,8 @@ GEAR_KEYS: dict[str, Key] = {
 MESH_KEYS: dict[str, Key] = {
     "center_distance": Key(u.LENGTH, "operating centre distance, default tight mesh"),
     "backlash": Key(u.LENGTH, "normal backlash from tooth thinning, default 0"),
-    "stiffness": Key(u.LINEAR_STIFFNESS, "constant average mesh stiffness for the modal analysis (default: the computed curve's mean)", bounds="mesh_stiffness"),
+    "stiffness": Key(u.LINEAR_STIFFNESS, "mean mesh stiffness of the system: gearlib's computed curve is scaled to it, keeping its shape, "
+                     "for the dynamics, the modal analysis and the study (default: the computed curve as it is)", bounds="mesh_stiffness"),
 }
 
 INERTIA_KEYS: dict[str, Key] = {
@@ -220,6 +222,15 @@ class Case:
     given_units : tuple
         ``(location, text, SI value, SI unit)`` of every value the file gave
         with its own unit, so the summary can show how each was read.
+    mesh_stiffness : float or None
+        ``[mesh] stiffness``: the system's mean mesh stiffness (Eq. II.41).
+        gearlib's computed curve keeps its shape and is multiplied by one
+        factor, :attr:`stiffness_scale` ``= mesh_stiffness /``
+        :attr:`computed_mean_mesh_stiffness`, for the dynamics, the modal
+        analysis and the study; it holds whatever else changes (load,
+        damping, shafts, inertias, backlash).  :func:`gearlib.study.vary`
+        says how the study's tooth stiffness scale and diametral pitch treat
+        it.  None: the computed curve as it is. [N/m]
     """
 
     source: str
@@ -236,7 +247,7 @@ class Case:
     load_inertia: float | None = None
     mesh_damping_ratio: float = 0.10
     shaft_damping_ratio: float = 0.005
-    modal_mesh_stiffness: float | None = None
+    mesh_stiffness: float | None = None
     sweep: dict | None = None
     accuracy: dict = field(default_factory=dict)
     load_key: str = "transmitted_load"
@@ -270,14 +281,35 @@ class Case:
             lubrication=lubrication,
             mesh_damping_ratio=self.mesh_damping_ratio,
             shaft_damping_ratio=self.shaft_damping_ratio,
-            **self.stiffness_options,
+            **self.mesh_options,
         )
 
-    def mesh_cycle(self):
-        """The mesh cycle of the case (:func:`gearlib.mesh.mesh_cycle`)."""
+    @functools.cached_property
+    def computed_mean_mesh_stiffness(self) -> float:
+        """Mean of gearlib's computed mesh stiffness curve for the case's gears and load (Eq. II.41). [N/m]"""
         from .mesh import mesh_cycle
 
-        return mesh_cycle(self.pair, self.transmitted_load, **self.stiffness_options)
+        return mesh_cycle(self.pair, self.transmitted_load, **self.stiffness_options).mean_mesh_stiffness
+
+    @property
+    def stiffness_scale(self) -> float:
+        """Factor on the computed mesh stiffness curve: ``[mesh] stiffness`` over its mean, 1 without one. [-]"""
+        if self.mesh_stiffness is None:
+            return 1.0
+        return self.mesh_stiffness / self.computed_mean_mesh_stiffness
+
+    @property
+    def mesh_options(self) -> dict:
+        """Options of :func:`gearlib.mesh.mesh_cycle` for the case: ``[stiffness]`` and the stiffness scale."""
+        if self.mesh_stiffness is None:
+            return dict(self.stiffness_options)
+        return {**self.stiffness_options, "stiffness_scale": self.stiffness_scale}
+
+    def mesh_cycle(self):
+        """The mesh cycle the case's dynamics uses (:func:`gearlib.mesh.mesh_cycle`), scaled to ``[mesh] stiffness`` if given."""
+        from .mesh import mesh_cycle
+
+        return mesh_cycle(self.pair, self.transmitted_load, **self.mesh_options)
 
     def lubrication_cycle(self, cycle=None):
         """Film and friction over the mesh cycle (:func:`gearlib.lubrication.lubrication_cycle`)."""
@@ -316,10 +348,7 @@ class Case:
             "stiffness": cycle.to_dict(),
             "lubrication": self.lubrication_cycle(cycle).to_dict(),
             "shafts": self.shafts_dict(),
-            "modal": {
-                "mesh_stiffness_N_per_m": self.modal_mesh_stiffness or system.mesh.mean,
-                **system.modal(self.modal_mesh_stiffness).to_dict(),
-            },
+            "modal": {"mesh_stiffness_N_per_m": system.mesh.mean, **system.modal().to_dict()},
             "response": steady_state(system, self.speed_rpm).to_dict(),
             "ratings": self.ratings_dict(),
             **({"sweep": self.sweep_dict()} if self.sweep else {}),
@@ -582,12 +611,13 @@ def parse_case(data: dict, source: str = "<case>") -> Case:
         load_inertia=_positive_or_none(sections["load"], "inertia", "[load] inertia", source),
         mesh_damping_ratio=_ratio(sections["damping"], "mesh_ratio", 0.10, source),
         shaft_damping_ratio=_ratio(sections["damping"], "shaft_ratio", 0.005, source),
-        modal_mesh_stiffness=_positive_or_none(sections["mesh"], "stiffness", "[mesh] stiffness", source),
+        mesh_stiffness=_positive_or_none(sections["mesh"], "stiffness", "[mesh] stiffness", source),
         sweep=sweep,
         accuracy=_accuracy(sections["accuracy"], pair, source),
         given_units=tuple((location, raw, si, unit) for location, (raw, si, unit) in given_units.items()),
     )
     _check_operation(case, source)
+    _check_mesh_stiffness(case, source)
     if sweep and sweep.get("parameter"):
         _check_sweep_variants(case, source)
     return case
@@ -649,6 +679,20 @@ def _check_operation(case: Case, source: str) -> None:
              "speed": "[sweep] speed_max" if len(speeds) > 1 and speeds[1] > speeds[0] else "[operation] speed"}
     try:
         check_pair_operation(case.pair, case.transmitted_load, speeds, where)
+    except PlausibilityError as exc:
+        raise CaseError(source, exc.location, exc.detail) from None
+
+
+def _check_mesh_stiffness(case: Case, source: str) -> None:
+    """A given ``[mesh] stiffness`` against gearlib's computed mean for the same gears and load."""
+    from .plausibility import RELATIVE_RANGES, PlausibilityError, check_value
+
+    if case.mesh_stiffness is None:
+        return
+    computed = case.computed_mean_mesh_stiffness
+    try:
+        check_value(case.stiffness_scale, RELATIVE_RANGES["mesh_stiffness_per_computed"], "[mesh] stiffness",
+                    f"{case.mesh_stiffness:.4g} N/m against gearlib's computed mean {computed:.4g} N/m for these gears")
     except PlausibilityError as exc:
         raise CaseError(source, exc.location, exc.detail) from None
 
@@ -1056,6 +1100,9 @@ def format_summary(case: Case, sweep: bool = True) -> str:
         "",
         f"mesh stiffness over one cycle ({k.size} positions, transmitted load {load_text}):",
         f"  {'mean (Eq. II.41)':26s}{cycle.mean_mesh_stiffness * stiff_scale:.5g} {stiff_unit}",
+        *([f"  {'[mesh] stiffness scale':26s}x {cycle.stiffness_scale:.5f}: gearlib's computed mean "
+           f"{cycle.computed_mean_mesh_stiffness * stiff_scale:.5g} {stiff_unit} scaled to the given "
+           f"{cycle.mean_mesh_stiffness * stiff_scale:.5g} {stiff_unit} (same shape)"] if case.mesh_stiffness is not None else []),
         f"  {'maximum (double contact)':26s}{k.max() * stiff_scale:.5g} {stiff_unit}",
         f"  {'minimum (single contact)':26s}{k.min() * stiff_scale:.5g} {stiff_unit}",
         f"  {'static transmission error':26s}{micro(cycle.transmission_error.min())} to {micro(cycle.transmission_error.max())}",
@@ -1086,9 +1133,9 @@ def format_summary(case: Case, sweep: bool = True) -> str:
     from .dynamics import steady_state
 
     system = case.gear_system()
-    modal = system.modal(case.modal_mesh_stiffness)
+    modal = system.modal()
     response = steady_state(system, case.speed_rpm)
-    k_modal = case.modal_mesh_stiffness or system.mesh.mean
+    k_modal = system.mesh.mean
     lines += [
         "",
         f"natural frequencies (report §III.2, mesh stiffness {k_modal * stiff_scale:.5g} {stiff_unit}):",

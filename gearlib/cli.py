@@ -104,9 +104,11 @@ def _write_sweep(case, folder: Path, quiet: bool) -> None:
 
 
 def _presets(args) -> int:
-    for name in preset_names():
+    names = preset_names()
+    width = max(len(name) for name in names) + 2
+    for name in names:
         title = loads_case(preset_text(name), name).title
-        print(f"{name:20s} {title}")
+        print(f"{name:{width}s}{title}")
     return 0
 
 

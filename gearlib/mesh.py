@@ -142,6 +142,13 @@ class MeshCycle:
         Compliance components of the pair along its own path, both teeth. [m/N]
     tooth_models : tuple of ToothModel
         The segmented pinion and gear teeth.
+    stiffness_scale : float
+        Factor by which every pair stiffness of gearlib's model was
+        multiplied (1: the model as computed; see :func:`mesh_cycle`). [-]
+    computed_mean : float or None
+        Mean mesh stiffness of the model before the scale (Eq. II.41);
+        None: not recorded, the same as :attr:`mean_mesh_stiffness` when
+        the scale is 1. [N/m]
     """
 
     pair: GearPair
@@ -154,6 +161,8 @@ class MeshCycle:
     path_stiffness: np.ndarray
     path_components: dict = field(repr=False)
     tooth_models: tuple = field(default=(), repr=False)
+    stiffness_scale: float = 1.0
+    computed_mean: float | None = None
 
     @property
     def roll_angle(self) -> np.ndarray:
@@ -210,6 +219,13 @@ class MeshCycle:
         return float(self.mesh_stiffness.mean())
 
     @property
+    def computed_mean_mesh_stiffness(self) -> float:
+        """Mean mesh stiffness of gearlib's model before :attr:`stiffness_scale` (Eq. II.41). [N/m]"""
+        if self.computed_mean is not None:
+            return self.computed_mean
+        return self.mean_mesh_stiffness / self.stiffness_scale
+
+    @property
     def load_share(self) -> np.ndarray:
         """Shares of the transmitted load of pairs a and b, shape (2, n). [-]"""
         return self.load / self.transmitted_load
@@ -230,13 +246,21 @@ class MeshCycle:
         )
 
     def to_dict(self) -> dict:
-        """The JSON ``stiffness`` object: SI, units in the keys."""
+        """The JSON ``stiffness`` object: SI, units in the keys.
+
+        ``mesh_stiffness_N_per_m``, ``mean_mesh_stiffness_N_per_m`` and
+        ``single_pair_stiffness_N_per_m`` are the scaled values (what the
+        dynamics uses); ``computed_mean_mesh_stiffness_N_per_m`` is the mean
+        of gearlib's model before the scale, and ``scale`` the factor.
+        """
         return {
             "transmitted_load_N": self.transmitted_load,
             "positions": int(self.position.size),
             "roll_angle_deg": np.degrees(self.roll_angle).tolist(),
             "mesh_stiffness_N_per_m": self.mesh_stiffness.tolist(),
             "mean_mesh_stiffness_N_per_m": self.mean_mesh_stiffness,
+            "computed_mean_mesh_stiffness_N_per_m": self.computed_mean_mesh_stiffness,
+            "scale": self.stiffness_scale,
             "path_roll_angle_deg": np.degrees(self.path_roll_angle).tolist(),
             "single_pair_stiffness_N_per_m": self.path_stiffness.tolist(),
             "load_share": self.load_share[0].tolist(),
@@ -266,6 +290,7 @@ def mesh_cycle(
     profile_error=0.0,
     spacing_error=0.0,
     contact_load: str = "transmitted",
+    stiffness_scale: float = 1.0,
 ) -> MeshCycle:
     """Mesh stiffness, load sharing and transmission error over one cycle.
 
@@ -289,10 +314,20 @@ def mesh_cycle(
     contact_load : {"transmitted", "shared"}
         Load in the contact compliance (Eq. II.37): the transmitted load, as
         the report does, or each pair's own share (iterated).
+    stiffness_scale : float
+        Factor on every pair stiffness of the model, ``> 0`` (the compliances
+        are divided by it before the loads are shared): the curve keeps its
+        shape and its mean becomes ``stiffness_scale`` times the model's.
+        :class:`gearlib.case.Case` sets it so that the mean is a case's
+        ``[mesh] stiffness``.  Without profile and spacing errors the load
+        shares do not depend on it; with errors the stiffer (or softer) pairs
+        share the load anew, and the contact compliance (Eq. II.37) stays the
+        one of the model's loads. [-]
 
     Returns
     -------
     MeshCycle
+        Its :attr:`MeshCycle.computed_mean` is the model's mean before the scale.
     """
     ratio = pair.contact_ratio
     if not 1.0 <= ratio < 2.0:
@@ -305,6 +340,8 @@ def mesh_cycle(
         raise ValueError(f"transmitted_load must be > 0 N; got {transmitted_load}")
     if isinstance(positions, bool) or int(positions) != positions or positions < 4:
         raise ValueError(f"positions must be a whole number >= 4; got {positions!r}")
+    if isinstance(stiffness_scale, bool) or not (np.isfinite(stiffness_scale) and stiffness_scale > 0):
+        raise ValueError(f"stiffness_scale must be finite and > 0; got {stiffness_scale!r}")
     if contact_load not in CONTACT_LOADS:
         raise ValueError(f"contact_load must be one of {CONTACT_LOADS}; got {contact_load!r}")
     positions = int(positions)
@@ -336,6 +373,12 @@ def mesh_cycle(
         q = pair_compliance(pair, np.concatenate([s_a, s_b_clipped]), contact, models=models).total
         q_a, q_b = q[:positions], q[positions:]
         load_a, load_b, te = solve_load_sharing(q_a, q_b, in_b, w, error_a, error_b)
+    # the model's mean (Eq. II.41): the loaded pairs' stiffnesses summed, averaged over the cycle
+    computed_mean = float((np.where(load_a > 0, 1.0 / q_a, 0.0) + np.where(in_b & (load_b > 0), 1.0 / q_b, 0.0)).mean())
+    scale = float(stiffness_scale)
+    if scale != 1.0:
+        q_a, q_b = q_a / scale, q_b / scale
+        load_a, load_b, te = solve_load_sharing(q_a, q_b, in_b, w, error_a, error_b)
 
     path_pc = pair_compliance(pair, path, w, models=models)
     return MeshCycle(
@@ -346,7 +389,9 @@ def mesh_cycle(
         load=np.vstack([load_a, load_b]),
         transmission_error=te,
         path_position=path,
-        path_stiffness=path_pc.stiffness,
-        path_components=path_pc.components,
+        path_stiffness=path_pc.stiffness * scale,
+        path_components={name: value / scale for name, value in path_pc.components.items()},
         tooth_models=models,
+        stiffness_scale=scale,
+        computed_mean=computed_mean,
     )

@@ -306,6 +306,24 @@ def vary(case, parameter: str, value: float):
     Returns
     -------
     gearlib.case.Case
+
+    Notes
+    -----
+    A case with ``[mesh] stiffness`` (:attr:`gearlib.case.Case.mesh_stiffness`)
+    keeps that mean mesh stiffness in every variant of the same gears: the
+    load, damping, shaft and inertia variants scale their own computed curve
+    to it.  Two parameters change the teeth, and so the stiffness:
+
+    - ``tooth_stiffness_scale`` multiplies the given mean: a variant's mean
+      is ``value`` times ``[mesh] stiffness`` exactly (the given stiffness is
+      the base, the scale still scales it; the curve's shape is the one
+      computed with the scaled modulus).
+    - ``diametral_pitch`` makes other teeth, for which the given stiffness
+      says nothing: the variant carries the base case's factor
+      (``[mesh] stiffness`` over the base gears' computed mean) onto its own
+      computed curve, so the stiffness follows the teeth and the contact
+      ratio as gearlib's model says (§III.3.5), on the given stiffness's
+      footing.
     """
     from .shafts import Shaft, gear_inertia
 
@@ -322,7 +340,8 @@ def vary(case, parameter: str, value: float):
         return replace(case, input_shaft=Shaft(float(value)), output_shaft=Shaft(float(value)))
     if parameter == "tooth_stiffness_scale":
         gears = [replace(g, youngs_modulus=g.youngs_modulus * value, inertia=gear_inertia(g)) for g in (pair.pinion, pair.gear)]
-        return replace(case, pair=replace(pair, pinion=gears[0], gear=gears[1]))
+        given = None if case.mesh_stiffness is None else case.mesh_stiffness * float(value)
+        return replace(case, pair=replace(pair, pinion=gears[0], gear=gears[1]), mesh_stiffness=given)
     if parameter == "gear_inertia_scale":
         motor = case.motor_inertia if case.motor_inertia is not None else 3 * gear_inertia(pair.pinion)
         load = case.load_inertia if case.load_inertia is not None else 3 * gear_inertia(pair.gear)
@@ -337,7 +356,10 @@ def vary(case, parameter: str, value: float):
         gears.append(replace(g, teeth=teeth, module=INCH / value, inertia=gear_inertia(g)))
     motor = case.motor_inertia if case.motor_inertia is not None else 3 * gear_inertia(pair.pinion)
     load = case.load_inertia if case.load_inertia is not None else 3 * gear_inertia(pair.gear)
-    return replace(case, pair=replace(pair, pinion=gears[0], gear=gears[1]), motor_inertia=motor, load_inertia=load)
+    variant = replace(case, pair=replace(pair, pinion=gears[0], gear=gears[1]), motor_inertia=motor, load_inertia=load, mesh_stiffness=None)
+    if case.mesh_stiffness is None:
+        return variant
+    return replace(variant, mesh_stiffness=case.stiffness_scale * variant.computed_mean_mesh_stiffness)
 
 
 def check_parameter(parameter: str) -> str:

@@ -90,7 +90,9 @@ def test_us_and_si_files_agree(tmp_path, capsys):
 
 def test_presets_and_init(tmp_path, capsys, monkeypatch):
     code, out, _ = run(capsys, "presets")
-    assert code == 0 and "nasa-baseline" in out
+    assert code == 0
+    listed = [line.split()[0] for line in out.splitlines()]
+    assert listed == preset_names() and {"nasa-baseline", "nasa-baseline-computed"} <= set(listed)
     monkeypatch.chdir(tmp_path)
     for name in preset_names():
         assert run(capsys, "init", name)[0] == 0
@@ -319,15 +321,6 @@ def test_dynamics_section_errors(extra, location, words, tmp_path, capsys):
     code, _, err = run(capsys, "run", str(write(tmp_path, GOOD + extra)))
     assert code == EXIT_BAD_INPUT
     assert location in err and words in err, err
-
-
-def test_mesh_stiffness_override_sets_the_modal_stiffness(tmp_path, capsys):
-    text = preset_text_with("[mesh]\n", "[mesh]\nstiffness = 3.5355e6\n")
-    data = json.loads(run(capsys, "run", str(write(tmp_path, text)), "--json")[1])
-    # report §III.3: 89.6, 179.1, 8688 rpm with its 3.5355e6 lb/in
-    speeds = data["modal"]["critical_speeds_rpm"]
-    assert speeds[0] == pytest.approx(89.6, abs=0.05) and speeds[1] == pytest.approx(179.1, abs=0.05)
-    assert speeds[2] == pytest.approx(8688, abs=1.0)
 
 
 def preset_text_with(old, new):

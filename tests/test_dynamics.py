@@ -28,10 +28,13 @@ LB_IN_S2 = LBF * INCH
 
 @pytest.fixture(scope="module")
 def system():
-    """The nasa-baseline case: report §III.3 inertias, shafts and damping, computed stiffness, friction."""
+    """The nasa-baseline-computed case: report §III.3 inertias, shafts and damping, gearlib's computed
+    stiffness, friction.  These tests are about gearlib's solver, and their pinned values (substeps,
+    caps, the speeds below, at and above the main resonance) are this system's; the report's stiffness
+    (preset nasa-baseline) is tested in tests/test_presets.py."""
     with warnings.catch_warnings():
         warnings.simplefilter("ignore")  # lambda < 1: Benedict-Kelley outside its range (tested elsewhere)
-        return load_case("nasa-baseline").gear_system()
+        return load_case("nasa-baseline-computed").gear_system()
 
 
 def simple_system(curve=None, **kw):

@@ -157,3 +157,36 @@ def test_bad_inputs():
     assert hcr.contact_ratio >= 2
     with pytest.raises(GearInputError, match="outside \\[1, 2\\)"):
         mesh_cycle(hcr, LOAD)
+
+
+def test_stiffness_scale_multiplies_every_pair_stiffness(report_cycle):
+    """stiffness_scale (what a case's [mesh] stiffness sets): one factor on the model's pair stiffnesses."""
+    scaled = mesh_cycle(preset_pair(), LOAD, stiffness_scale=1.25)
+    assert report_cycle.stiffness_scale == 1.0
+    assert report_cycle.computed_mean_mesh_stiffness == report_cycle.mean_mesh_stiffness
+    np.testing.assert_allclose(scaled.pair_stiffness, 1.25 * report_cycle.pair_stiffness, rtol=1e-12)
+    np.testing.assert_allclose(scaled.path_stiffness, 1.25 * report_cycle.path_stiffness, rtol=1e-12)
+    for name, value in scaled.path_components.items():
+        np.testing.assert_allclose(value, report_cycle.path_components[name] / 1.25, rtol=1e-12, err_msg=name)
+    assert scaled.mean_mesh_stiffness == pytest.approx(1.25 * report_cycle.mean_mesh_stiffness, rel=1e-12)
+    assert scaled.computed_mean_mesh_stiffness == pytest.approx(report_cycle.mean_mesh_stiffness, rel=1e-12)
+    d = scaled.to_dict()
+    assert d["scale"] == 1.25 and d["computed_mean_mesh_stiffness_N_per_m"] == pytest.approx(report_cycle.mean_mesh_stiffness, rel=1e-12)
+
+
+def test_stiffness_scale_shares_the_load_anew_with_errors():
+    """With tip relief the stiffer pairs share the load anew: the loads are those of the solved Eq. (II.51)
+    with the scaled compliances, and they still sum to the load."""
+    pair = preset_pair()
+    relief = tip_relief(pair, 10e-6)
+    base = mesh_cycle(pair, LOAD, profile_error=relief)
+    scaled = mesh_cycle(pair, LOAD, profile_error=relief, stiffness_scale=2.0)
+    np.testing.assert_allclose(scaled.load.sum(axis=0), LOAD, rtol=1e-12)
+    assert not np.allclose(scaled.load, base.load)  # relief matters more against stiffer teeth
+    both = base.pair_stiffness[1] > 0
+    err = np.interp(base.pair_positions, base.path_position, relief)
+    qa, qb = 1 / scaled.pair_stiffness[0], 1 / np.where(both, scaled.pair_stiffness[1], 1.0)
+    load_a, _, te = solve_load_sharing(qa, qb, both, LOAD, err[0], err[1])
+    np.testing.assert_allclose(scaled.load[0], load_a, rtol=1e-9)
+    np.testing.assert_allclose(scaled.transmission_error, te, rtol=1e-9)
+    assert scaled.computed_mean_mesh_stiffness == pytest.approx(base.mean_mesh_stiffness, rel=1e-12)

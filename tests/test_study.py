@@ -31,19 +31,25 @@ def sweep(system):
     return speed_sweep(system, np.linspace(500, 16000, 125))
 
 
-def test_peaks_of_the_baseline(sweep, system):
-    """Main resonance near the report's 8688 rpm critical speed, a second peak near half of it.
+@pytest.mark.parametrize("preset", ["nasa-baseline", "nasa-baseline-computed"])
+def test_peaks_of_the_baseline(preset):
+    """Main resonance below the mesh-mode critical speed, a second peak near half of it (report §III.3.1).
 
-    gearlib's main peak is at about 6500 rpm: 25 % below 8688 rpm. Of that,
-    11 % comes from gearlib's mean mesh stiffness being 22 % below the
-    report's 3.5355e6 lb/in (critical speed 7684 rpm), and the rest from tooth
-    separation, which softens the mesh near resonance.  Tolerance: the peak
-    lies within 30 % below 8688 rpm and within 20 % below gearlib's own
-    linear critical speed.
+    The report (§III.3): critical speed 8688 rpm; "the major peak occurs at
+    the natural frequency", the second at the principal parametric resonance,
+    "about half". Measured on the 125-speed grid: nasa-baseline (the report's
+    3.5355e6 lb/in, critical speed 8688.7 rpm) peaks at 7375 rpm (DF 3.48),
+    15 % below, and nasa-baseline-computed (2.765e6 lb/in, 7684 rpm) at
+    6500 rpm (DF 3.50), 15 % below: near resonance the teeth separate, which
+    softens the mesh and bends the peak to lower speed.  Tolerance: within
+    20 % below each system's own linear critical speed.
     """
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        system = load_case(preset).gear_system()
+    sweep = speed_sweep(system, np.linspace(500, 16000, 125))
     main_peak, parametric = [p for p in sweep.peaks if p.kind in ("main", "parametric")]
     critical = system.modal().critical_speeds[-1]
-    assert 0.70 * 8688 <= main_peak.speed_rpm <= 8688
     assert 0.80 * critical <= main_peak.speed_rpm <= critical
     assert 0.4 <= parametric.speed_rpm / main_peak.speed_rpm <= 0.65
     assert main_peak.dynamic_factor > parametric.dynamic_factor > 1.5
