@@ -429,7 +429,8 @@ def _branch(system, speeds, order, linear, solver_options, label, bar) -> tuple[
                     else:
                         response = steady_state(system, rpm, initial_state=start, **solver_options)
                         if not response.periodic and start is not None:
-                            response = _retried(system, rpm, start, linear[i], response, solver_options)
+                            response = (_in_smaller_steps(system, responses[-1], rpm, solver_options)
+                                        or _retried(system, rpm, start, linear[i], response, solver_options))
                 except ValueError as exc:
                     if not label or type(exc) is not ValueError:  # keep subclasses (CaseError) as they are
                         raise
@@ -541,6 +542,34 @@ def _predicted_start(responses: list, rpm: float) -> np.ndarray | None:
     if not 0.0 < step <= 2.0:  # not the next speed of an evenly stepped branch: no extrapolation
         return last.initial_state
     return last.initial_state + step * (last.initial_state - before.initial_state)
+
+
+CONTINUATION_REFINEMENTS = 2
+"""Where a continuation step fails, it is retried in 2, then 4 smaller steps (halving
+:data:`CONTINUATION_REFINEMENTS` times) before the branch is taken to end there. [-]"""
+
+
+def _in_smaller_steps(system, last, rpm, solver_options):
+    """The branch continued from ``last`` to ``rpm`` in smaller speed steps, or None where it does not get there.
+
+    A step can fail on a branch that goes on (a sharp turn of the orbit, a
+    new contact event), and smaller steps then follow it; at the branch's
+    true end (a fold) every step size fails, and the caller jumps.
+    """
+    if not last.separated:
+        return None
+    for level in range(1, CONTINUATION_REFINEMENTS + 1):
+        parts = 2**level
+        states = [last]
+        for step in range(1, parts + 1):
+            speed = last.speed_rpm + (rpm - last.speed_rpm) * step / parts
+            response = steady_state(system, speed, initial_state=_predicted_start(states, speed), **solver_options)
+            if not response.periodic:
+                break
+            states.append(response)
+        else:
+            return states[-1]
+    return None
 
 
 def _retried(system, rpm, start, linear, continued, solver_options):

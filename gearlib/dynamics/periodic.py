@@ -164,7 +164,7 @@ def steady_state(
         raise ValueError(f"at {speed_rpm:.4g} rpm the steady state cannot be computed in double precision ({exc}); {_values(system)}") from exc
     stable = bool(np.all(multipliers < 1.0 + dynamics.STABILITY_TOLERANCE))
     if method == "shooting":
-        converged = converged and residual < max(tolerance * 1e3, 1e-8)
+        converged = converged and residual < _accepted_residual(tolerance)
     response = _response(solved, speed_rpm, period, m, recording, iterations, residual, converged, stable, method, z0)
     if load_scale != 1.0:
         response = _rescaled(response, load_scale, system)
@@ -263,8 +263,11 @@ def _shoot(system, props, m, scale, tolerance, max_iterations, initial_state, se
             best, stalled = size, 0
         else:
             stalled += 1
-            if stalled >= dynamics.STAGNATION_ITERATIONS:  # no progress: not converging from here
-                return z, iteration, False
+            if stalled >= dynamics.STAGNATION_ITERATIONS:
+                # No progress.  Far from periodic: not converging from here.  At the rounding floor of a
+                # separating orbit (the switch instants carry about 1e-10 of relative error) the orbit is
+                # found: accept it as steady_state's final check does.
+                return z, iteration, size < _accepted_residual(tolerance)
         step = _solve_or_least_squares(jac[:6, :6] - np.eye(6), -r)
         factor = 1.0
         for _ in range(8):
@@ -276,6 +279,12 @@ def _shoot(system, props, m, scale, tolerance, max_iterations, initial_state, se
             factor *= 0.5
         z, r, jac, size = trial, r_t, jac_t, size_t
     return z, max_iterations, size < tolerance
+
+
+def _accepted_residual(tolerance: float) -> float:
+    """The periodicity residual a shooting solve accepts as converged: Newton aims at ``tolerance``,
+    and a result within 1000 times it (at least 1e-8) is periodic to far better than the plots show. [-]"""
+    return max(tolerance * 1e3, 1e-8)
 
 
 def _report_iteration(system, props, m, initial_state, max_iterations):
