@@ -1,0 +1,226 @@
+"""The report's concluding remarks (Chapter IV), checked on computed sweeps.
+
+Each function takes the sweeps that bear on one remark and returns a
+:class:`Verdict`: whether gearlib's results support it, the numbers, and a
+one-line text made from them.  The discussion chapter prints them and the
+test suite asserts them (``tests/test_conclusions.py``), so the book's
+verdicts and the tests cannot drift apart.
+
+A separating mesh has two stable solutions over a band of speeds below its
+main resonance (:func:`gearlib.study.speed_sweep`), so a claim about "the
+dynamic factor" is read three ways, as the report's figures compare whole
+curves over speed:
+
+- the **peak swept up** (the lower branch, the curve a run-up follows and the
+  report's iteration from the static state finds);
+- the **peak of the envelope** (the upper branch where the two coexist: the
+  design value);
+- the response **at equal speeds below the main resonance**, where it is
+  single-valued: below the lowest band of all the variants compared.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from .study import SweepResult
+
+LBF = 4.4482216152605  # [N]
+
+
+@dataclass(frozen=True)
+class Verdict:
+    """What gearlib's results say about one remark.
+
+    Attributes
+    ----------
+    remark : str
+        The remark's number(s) in Chapter IV.
+    holds : bool
+        Whether the results support it.
+    text : str
+        One line, with the numbers.
+    numbers : dict
+        The numbers the verdict rests on.
+    """
+
+    remark: str
+    holds: bool
+    text: str
+    numbers: dict = field(default_factory=dict, repr=False)
+
+    def __str__(self) -> str:
+        return f"{'supports' if self.holds else 'does not reproduce'}: {self.text}"
+
+
+def up_peak(sweep: SweepResult) -> tuple[float, float]:
+    """Speed [rpm] and dynamic factor [-] of the highest point of the branch swept up."""
+    branch = sweep.up if sweep.up is not None else sweep
+    k = int(np.argmax(branch.dynamic_factor))
+    return float(branch.speed_rpm[k]), float(branch.dynamic_factor[k])
+
+
+def envelope_peak(sweep: SweepResult) -> tuple[float, float]:
+    """Speed [rpm] and dynamic factor [-] of the highest point of the envelope."""
+    k = int(np.argmax(sweep.dynamic_factor))
+    return float(sweep.speed_rpm[k]), float(sweep.dynamic_factor[k])
+
+
+def single_valued_speeds(results: dict) -> np.ndarray:
+    """Speeds of the sweeps (all on one grid) below every band of coexisting solutions and
+    below 0.8 of every upward main resonance: where each variant's response is one curve. [rpm]"""
+    sweeps = list(results.values())
+    speed = sweeps[0].speed_rpm
+    limit = min(min([low for low, _ in s.bands], default=np.inf) for s in sweeps)
+    limit = min(limit, 0.8 * min(up_peak(s)[0] for s in sweeps))
+    return speed[speed < limit]
+
+
+def mean_below_resonance(results: dict) -> dict:
+    """Mean envelope dynamic factor of each variant over :func:`single_valued_speeds`. [-]"""
+    speeds = single_valued_speeds(results)
+    return {value: float(s.dynamic_factor[np.isin(s.speed_rpm, speeds)].mean()) for value, s in results.items()}
+
+
+def _falls(values) -> bool:
+    values = list(values)
+    return all(a > b for a, b in zip(values, values[1:]))
+
+
+def _rises(values) -> bool:
+    values = list(values)
+    return all(a < b for a, b in zip(values, values[1:]))
+
+
+def _listed(values, digits=2) -> str:
+    return ", ".join(f"{v:.{digits}f}" for v in values)
+
+
+def remark_4_and_12(pitch: dict) -> tuple[Verdict, Verdict]:
+    """4: "the loading is significantly affected by the contact ratio"; 12: finer pitch (higher
+    contact ratio), lower dynamic factor.  ``pitch``: ``{diametral pitch [1/in]: sweep}``."""
+    up = [up_peak(s)[1] for s in pitch.values()]
+    env = [envelope_peak(s)[1] for s in pitch.values()]
+    pitches = ", ".join(f"{p:g}" for p in pitch)
+    numbers = {"diametral_pitch": list(pitch), "up_peaks": up, "envelope_peaks": env}
+    four = Verdict("4", up[0] - up[-1] > 0.2,
+                   f"swept up, the peak dynamic factor falls from {up[0]:.2f} to {up[-1]:.2f} between Pd {pitches} "
+                   f"({100 * (1 - up[-1] / up[0]):.0f} %); the upper branch's peak from {env[0]:.2f} to {env[-1]:.2f} "
+                   f"({100 * (1 - env[-1] / env[0]):.0f} %)", numbers)
+    twelve = Verdict("12", _falls(up) and _falls(env),
+                     f"at each finer pitch both peaks fall: swept up {_listed(up)}, upper branch {_listed(env)}", numbers)
+    return four, twelve
+
+
+def remark_5(case, sweep: SweepResult) -> Verdict:
+    """5: "tooth separation ... occurs in the double contact region"."""
+    pts = case.pair.line_of_action_points
+    double = sweep.roll_angle * case.pair.pinion.base_radius <= pts["B"] + 1e-12
+    share = float(sweep.separation[:, double].sum() / max(sweep.separation.sum(), 1))
+    return Verdict("5", bool(sweep.separation.any()) and share >= 0.8,
+                   f"{100 * share:.0f} % of the separated points (on the envelope) lie in the double-contact zone", {"share": share})
+
+
+def remark_6(sweep: SweepResult) -> Verdict:
+    """6: the dynamic load rises with speed to a natural frequency and falls rapidly beyond it."""
+    speed, peak = envelope_peak(sweep)
+    top = max([high for _, high in sweep.bands], default=speed)
+    above = sweep.dynamic_factor[sweep.speed_rpm > 1.3 * top]
+    below = sweep.dynamic_factor[sweep.speed_rpm < 0.5 * speed]
+    highest_above = float(above.max()) if above.size else float("nan")
+    holds = above.size > 0 and below.size > 0 and peak > below.max() and highest_above < 0.6 * peak
+    return Verdict("6", bool(holds),
+                   f"the envelope peaks at {peak:.2f} near {speed:.0f} rpm; beyond 1.3 times the top of the band "
+                   f"({1.3 * top:.0f} rpm) it is at most {highest_above:.2f}",
+                   {"peak": peak, "peak_speed_rpm": speed, "highest_above": highest_above})
+
+
+def remark_7(case, sweep: SweepResult) -> Verdict:
+    """7: "the dynamic factor is largest for contact points near the tooth tip"."""
+    k = int(np.argmax(sweep.dynamic_factor))
+    rb = case.pair.pinion.base_radius
+    pts = case.pair.line_of_action_points
+    roll = sweep.tooth_roll_angle * rb
+    j = int(np.argmax(sweep.tooth_load[k]))
+    near_tip = roll[j] > pts["C"] + 0.5 * (pts["D"] - pts["C"]) or roll[j] < pts["A"] + 0.5 * (pts["B"] - pts["A"])
+    degrees = np.degrees(np.array([roll[j], pts["A"], pts["B"], pts["C"], pts["D"]]) / rb)
+    return Verdict("7", bool(near_tip),
+                   f"at the envelope's peak ({sweep.speed_rpm[k]:.0f} rpm) the largest tooth load is at {degrees[0]:.1f} deg "
+                   f"of roll, on a path A {degrees[1]:.1f}, B {degrees[2]:.1f}, C {degrees[3]:.1f}, D {degrees[4]:.1f} deg",
+                   {"roll_deg": float(degrees[0])})
+
+
+def remark_8(loads: dict) -> Verdict:
+    """8: "the applied load has a minor effect upon the dynamic factor. However, the dynamic factor
+    decreases with applied load".  ``loads``: ``{transmitted load [N]: sweep}``."""
+    up = [up_peak(s)[1] for s in loads.values()]
+    env = [envelope_peak(s)[1] for s in loads.values()]
+    spread_up, spread_env = max(up) / min(up) - 1, max(env) / min(env) - 1
+    minor, falls = spread_up < 0.1, _falls(up)
+    values = ", ".join(f"{v / LBF:g}" for v in loads)
+    return Verdict("8", minor and falls,
+                   f"for {values} lbf the peak swept up is {_listed(up, 3)} (spread {100 * spread_up:.1f} %, "
+                   f"{'falling' if falls else 'not falling'} steadily); the upper branch's peak {_listed(env)} "
+                   f"(spread {100 * spread_env:.0f} %, {'falling' if _falls(env) else 'not falling'})",
+                   {"up_peaks": up, "envelope_peaks": env})
+
+
+def remark_9(damping: dict, with_friction: SweepResult, without_friction: SweepResult) -> Verdict:
+    """9: damping and friction lower the dynamic factor, most of all near the natural frequencies.
+    ``damping``: ``{mesh damping ratio: sweep}``, lightest first."""
+    light, heavy = damping[min(damping)], damping[max(damping)]
+    at_peak = envelope_peak(light)[1] - envelope_peak(heavy)[1]
+    far = float(np.abs(light.dynamic_factor[-5:] - heavy.dynamic_factor[-5:]).max())
+    friction = envelope_peak(with_friction)[1] - envelope_peak(without_friction)[1]
+    return Verdict("9", at_peak > 0.5 and at_peak > 10 * far,
+                   f"damping ratio {min(damping):g} -> {max(damping):g} lowers the envelope's peak by {at_peak:.2f} "
+                   f"and the response far above resonance by {far:.3f}; friction changes the peak by {friction:+.3f}",
+                   {"at_peak": at_peak, "far": far, "friction": friction})
+
+
+def remark_10(stiffness: dict) -> tuple[Verdict, Verdict, Verdict]:
+    """10: "the higher the stiffness, the lower the dynamic factor.  Also, the greater the
+    stiffness, the higher the rotating speed of peak response".  ``stiffness``: ``{scale: sweep}``,
+    ascending.  Returns the verdicts on the peak speed, on the dynamic factor at equal speeds
+    below resonance, and on the peak dynamic factors."""
+    up = [up_peak(s) for s in stiffness.values()]
+    env = [envelope_peak(s) for s in stiffness.values()]
+    below = mean_below_resonance(stiffness)
+    limit = single_valued_speeds(stiffness).max()
+    scales = ", ".join(f"x{v:g}" for v in stiffness)
+    speed = Verdict("10", _rises(s for s, _ in up) and _rises(s for s, _ in env),
+                    f"for tooth stiffness {scales} the peak swept up moves {', '.join(f'{s:.0f}' for s, _ in up)} rpm, "
+                    f"the upper branch's {', '.join(f'{s:.0f}' for s, _ in env)} rpm",
+                    {"up_peak_speeds": [s for s, _ in up], "envelope_peak_speeds": [s for s, _ in env]})
+    at_equal_speeds = Verdict("10", _falls(below.values()),
+                              f"at equal speeds up to {limit:.0f} rpm the mean dynamic factor falls with stiffness "
+                              f"({_listed(below.values())})", {"below": list(below.values())})
+    peaks = Verdict("10", _falls(f for _, f in up) and _falls(f for _, f in env),
+                    f"the peak dynamic factors swept up are {_listed((f for _, f in up), 3)} and on the upper branch "
+                    f"{_listed((f for _, f in env), 3)}", {"up_peaks": [f for _, f in up], "envelope_peaks": [f for _, f in env]})
+    return speed, at_equal_speeds, peaks
+
+
+def remark_11(shafts: dict, inertia: dict) -> tuple[Verdict, Verdict, Verdict]:
+    """11: "shaft moment of inertia has a minimal effect upon the dynamic factor.  However, the
+    greater the inertia, the greater the dynamic effect".  ``shafts``: ``{shaft stiffness: sweep}``;
+    ``inertia``: ``{gear inertia scale: sweep}``, ascending.  Returns the verdicts on the shafts,
+    on the gear inertia at equal speeds below resonance, and on the gear inertia's peaks."""
+    shaft_peaks = [envelope_peak(s)[1] for s in shafts.values()]
+    spread = max(shaft_peaks) / min(shaft_peaks) - 1
+    minimal = Verdict("11", spread < 0.01, f"shaft stiffness {min(shafts):.3g}-{max(shafts):.3g} N m/rad changes the envelope's "
+                      f"peak by {100 * spread:.1f} % ({_listed(shaft_peaks, 3)})", {"shaft_peaks": shaft_peaks})
+    up = [up_peak(s)[1] for s in inertia.values()]
+    env = [envelope_peak(s)[1] for s in inertia.values()]
+    below = mean_below_resonance(inertia)
+    limit = single_valued_speeds(inertia).max()
+    scales = ", ".join(f"x{v:g}" for v in inertia)
+    at_equal_speeds = Verdict("11", _rises(below.values()),
+                              f"for gear inertia {scales}, at equal speeds up to {limit:.0f} rpm the mean dynamic factor "
+                              f"rises ({_listed(below.values())})", {"below": list(below.values())})
+    peaks = Verdict("11", _rises(up) and _rises(env),
+                    f"the peak dynamic factors for gear inertia {scales} are {_listed(up, 3)} swept up and {_listed(env, 3)} "
+                    f"on the upper branch", {"up_peaks": up, "envelope_peaks": env})
+    return minimal, at_equal_speeds, peaks
