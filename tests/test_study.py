@@ -48,18 +48,25 @@ def test_peaks_of_the_baseline(preset):
     with warnings.catch_warnings():
         warnings.simplefilter("ignore")
         system = load_case(preset).gear_system()
-    sweep = speed_sweep(system, np.linspace(500, 16000, 125))
+    both = speed_sweep(system, np.linspace(500, 16000, 125))
+    sweep = both.up  # the upward sweep: the report's curve
     main_peak, parametric = [p for p in sweep.peaks if p.kind in ("main", "parametric")]
     critical = system.modal().critical_speeds[-1]
     assert 0.80 * critical <= main_peak.speed_rpm <= critical
     assert 0.4 <= parametric.speed_rpm / main_peak.speed_rpm <= 0.65
     assert main_peak.dynamic_factor > parametric.dynamic_factor > 1.5
-    assert sweep.converged.all() and sweep.stable.all()
+    assert both.converged.all() and both.stable.all()
+    # Swept down, the response stays on an upper branch below the main resonance: the envelope's peak
+    # (measured: 5.92 at 4750 rpm, 5.87 at 4250 rpm) lies on it, in the band, well below the upward peak.
+    envelope_peak = both.peaks[0]
+    low, high = both.bands[0]
+    assert low <= envelope_peak.speed_rpm <= high < main_peak.speed_rpm
+    assert envelope_peak.dynamic_factor > 1.5 * main_peak.dynamic_factor
 
 
 def test_sweep_equals_single_speed_solves(system):
     speeds = np.array([2000.0, 6500.0, 7000.0, 12000.0])
-    swept = speed_sweep(system, speeds)
+    swept = speed_sweep(system, speeds, direction="up")  # from 2000 rpm every speed is reached as from the static state
     single = [steady_state(system, rpm).dynamic_factor for rpm in speeds]
     np.testing.assert_allclose(swept.dynamic_factor, single, rtol=1e-8)
 

@@ -196,7 +196,7 @@ def test_study_explorer_sweeps_live():
     assert explorer.sweep.label == "tooth_stiffness_scale = 1.5"
     assert "main resonance" in explorer.readout.value
     lines = [ln.get_label() for ln in explorer.axes["sweep"].get_lines()]
-    assert "base case" in lines
+    assert "base case, swept up" in lines and "tooth_stiffness_scale = 1.5, swept up" in lines  # both branches (issue 14)
 
 
 def test_comparison_explorer_redraws():
