@@ -1130,28 +1130,47 @@ def figure_dynamic_load(responses, static_cycle=None) -> Figure:
 # ---------------------------------------------------------------------------
 
 
-def figure_dynamic_factor(sweep, critical_speeds=None) -> Figure:
-    """Figure III.4 (reproduced): dynamic factor against speed, resonances marked."""
+def figure_dynamic_factor(sweep, critical_speeds=None, label: str = "gearlib", compare=None) -> Figure:
+    """Figure III.4 (reproduced): dynamic factor against speed, resonances marked.
+
+    Parameters
+    ----------
+    sweep : gearlib.study.SweepResult
+        The sweep drawn first (solid).
+    critical_speeds : array_like or None
+        Critical speeds to mark, dashed. [rpm]
+    label : str
+        Legend label of ``sweep``.
+    compare : dict or None
+        ``{label: (sweep, critical_speeds)}``: further systems drawn beside it
+        (dash-dotted, their critical speeds dotted, their peaks annotated to
+        the left), e.g. the same system on another mesh stiffness.
+    """
     fig, ax = plt.subplots(figsize=(8, 4.6), layout="constrained")
-    ax.plot(sweep.speed_rpm, sweep.dynamic_factor, color="C0", lw=2, label="gearlib")
-    sep = sweep.separated
-    ax.plot(sweep.speed_rpm[sep], sweep.dynamic_factor[sep], "x", color="C3", ms=4, label="teeth separate")
-    for peak in sweep.peaks:
-        if peak.kind in ("main", "parametric"):
-            ax.annotate(
-                f"{peak.kind} resonance\n{peak.speed_rpm:.0f} rpm, DF {peak.dynamic_factor:.2f}",
-                (peak.speed_rpm, peak.dynamic_factor), xytext=(12, 8), textcoords="offset points", fontsize=8,
-                arrowprops=dict(arrowstyle="-", color="0.4"),
-            )
-    if critical_speeds is not None:
-        for n in critical_speeds:
-            if sweep.speed_rpm[0] <= n <= sweep.speed_rpm[-1]:
-                ax.axvline(n, color="0.5", ls="--", lw=0.8)
-                ax.annotate(f"critical {n:.0f} rpm", (n, 1.0), xycoords=("data", "axes fraction"), xytext=(2, -12), textcoords="offset points", fontsize=8, color="0.4")
+    series = [(label, sweep, critical_speeds, "C0", "-", 1)] + [
+        (name, other, speeds, f"C{k + 1}", "-.", -1) for k, (name, (other, speeds)) in enumerate((compare or {}).items())]
+    for k, (name, result, speeds, color, style, side) in enumerate(series):
+        ax.plot(result.speed_rpm, result.dynamic_factor, color=color, ls=style, lw=2 if k == 0 else 1.6, label=name)
+        sep = result.separated
+        ax.plot(result.speed_rpm[sep], result.dynamic_factor[sep], "x", color="C3", ms=4, label="teeth separate" if k == 0 else None)
+        for peak in result.peaks:
+            if peak.kind in ("main", "parametric"):
+                ax.annotate(
+                    f"{peak.kind} resonance\n{peak.speed_rpm:.0f} rpm, DF {peak.dynamic_factor:.2f}",
+                    (peak.speed_rpm, peak.dynamic_factor), xytext=(12 * side, 8), textcoords="offset points", fontsize=8,
+                    ha="left" if side > 0 else "right", color="k" if k == 0 else color,
+                    arrowprops=dict(arrowstyle="-", color="0.4" if k == 0 else color),
+                )
+        if speeds is not None:
+            for n in speeds:
+                if result.speed_rpm[0] <= n <= result.speed_rpm[-1]:
+                    ax.axvline(n, color="0.5" if k == 0 else color, ls="--" if k == 0 else ":", lw=0.8)
+                    ax.annotate(f"critical {n:.0f} rpm", (n, 1.0), xycoords=("data", "axes fraction"), xytext=(2 * side, -12 - 11 * k),
+                                textcoords="offset points", fontsize=8, ha="left" if side > 0 else "right", color="0.4" if k == 0 else color)
     ax.set_xlabel("pinion speed [rpm]")
     ax.set_ylabel("dynamic factor (dynamic / static load)")
-    ax.set_ylim(bottom=0)
-    ax.legend(fontsize=8, loc="upper right")
+    ax.set_ylim(bottom=0, top=max(result.dynamic_factor.max() for _, result, *_ in series) * 1.25)
+    ax.legend(fontsize=8, loc="center right")
     fig.suptitle("Figure III.4 (reproduced): dynamic load response against speed", fontsize=11)
     return fig
 

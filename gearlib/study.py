@@ -412,6 +412,53 @@ def parameter_study(case, parameter: str, values, speeds_rpm, *, progress: bool 
     return results
 
 
+def compare_systems(cases: dict, speeds_rpm, *, progress: bool = False) -> tuple[pd.DataFrame, dict[str, SweepResult]]:
+    """The same speed sweep on several cases, and what sets their resonances.
+
+    For the report's system beside gearlib's computed-stiffness one (presets
+    ``nasa-baseline`` and ``nasa-baseline-computed``, Figure III.4).
+
+    Parameters
+    ----------
+    cases : dict
+        ``{label: gearlib.case.Case}``.
+    speeds_rpm : array_like
+        Speeds of every sweep. [rpm]
+    progress : bool
+        Show progress bars.
+
+    Returns
+    -------
+    table : pandas.DataFrame
+        One row per label: ``mean_mesh_stiffness_N_per_m`` (what the
+        dynamics uses), ``computed_mean_mesh_stiffness_N_per_m`` (gearlib's
+        model), ``stiffness_scale`` [-], ``critical_speed_rpm`` (the mesh
+        mode, the highest of the three, §III.2), ``main_resonance_rpm`` and
+        ``main_dynamic_factor``, ``parametric_resonance_rpm`` and
+        ``parametric_dynamic_factor`` (NaN where the sweep shows none).
+    sweeps : dict
+        ``{label: SweepResult}``.
+    """
+    rows, sweeps = {}, {}
+    for label, case in cases.items():
+        system = case.gear_system()
+        sweep = speed_sweep(system, speeds_rpm, progress=progress, label=str(label))
+        peaks = {p.kind: p for p in reversed(sweep.peaks)}  # the highest of each kind
+        main, parametric = peaks.get("main"), peaks.get("parametric")
+        sweeps[label] = sweep
+        rows[label] = {
+            "mean_mesh_stiffness_N_per_m": system.mesh.mean,
+            "computed_mean_mesh_stiffness_N_per_m": case.computed_mean_mesh_stiffness,
+            "stiffness_scale": case.stiffness_scale,
+            "critical_speed_rpm": float(system.modal().critical_speeds[-1]),
+            "main_resonance_rpm": main.speed_rpm if main else np.nan,
+            "main_dynamic_factor": main.dynamic_factor if main else np.nan,
+            "parametric_resonance_rpm": parametric.speed_rpm if parametric else np.nan,
+            "parametric_dynamic_factor": parametric.dynamic_factor if parametric else np.nan,
+        }
+    return pd.DataFrame(rows).T, sweeps
+
+
 def study_frame(results: dict[float, SweepResult], parameter: str) -> pd.DataFrame:
     """One row per parameter value and speed: the dynamic factor table of a study."""
     rows = []

@@ -90,6 +90,7 @@ def test_computed_preset_is_gearlibs_stiffness(computed):
     assert computed.stiffness_scale == 1.0
     assert system.mesh.mean == pytest.approx(2.765e6 * LBF_PER_IN, rel=1e-3)
     assert system.mesh.mean == computed.mesh_cycle().mean_mesh_stiffness
+    assert system.modal().critical_speeds[2] == pytest.approx(7684, abs=0.5)  # as the preset's comment and the README say
     report_speed = computed.gear_system().modal(REPORT_MESH_STIFFNESS).critical_speeds[2]
     assert system.modal().critical_speeds[2] == pytest.approx(report_speed * np.sqrt(system.mesh.mean / REPORT_MESH_STIFFNESS), rel=2e-3)
 
@@ -263,3 +264,30 @@ def test_mesh_cycle_scale_is_checked():
             mesh_cycle(preset_pair(), 1000 * LBF, stiffness_scale=bad)
     with pytest.raises(CaseError):
         loads_case(preset_text("nasa-baseline").replace("stiffness = 3.5355e6", 'stiffness = "5 lbf"'))
+
+
+# --- Figure III.4 with both systems -----------------------------------------------------------
+
+
+def test_compare_systems_and_figure(report, computed):
+    import matplotlib
+
+    matplotlib.use("Agg")
+    from gearlib.plotting import figure_dynamic_factor
+    from gearlib.study import compare_systems
+
+    speeds = np.linspace(5000, 9000, 17)
+    table, sweeps = compare_systems({"report": report, "computed": computed}, speeds)
+    assert list(table.index) == ["report", "computed"] == list(sweeps)
+    for label, case in (("report", report), ("computed", computed)):
+        row, sweep = table.loc[label], sweeps[label]
+        assert row.mean_mesh_stiffness_N_per_m == pytest.approx(case.gear_system().mesh.mean, rel=1e-12)
+        assert row.stiffness_scale == pytest.approx(case.stiffness_scale, rel=1e-12)
+        assert row.critical_speed_rpm == pytest.approx(case.gear_system().modal().critical_speeds[-1], rel=1e-12)
+        assert row.main_resonance_rpm == sweep.speed_rpm[np.argmax(sweep.dynamic_factor)]
+        assert row.main_dynamic_factor == sweep.dynamic_factor.max()
+    assert table.loc["report", "critical_speed_rpm"] == pytest.approx(8688, rel=1e-4)  # report §III.3
+    assert table.loc["report", "main_resonance_rpm"] > table.loc["computed", "main_resonance_rpm"]
+    figure = figure_dynamic_factor(sweeps["report"], [8688.7], label="report", compare={"computed": (sweeps["computed"], [7684.0])})
+    labels = [line.get_label() for line in figure.axes[0].get_lines()]
+    assert "report" in labels and "computed" in labels
