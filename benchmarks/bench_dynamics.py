@@ -1,6 +1,6 @@
 """Benchmark: the default steady-state solver against the brute-force solve_ivp reference.
 
-Both solve the nasa-baseline system (report §III.3 inertias, shafts and
+Both solve the nasa-baseline-computed system (report §III.3 inertias, shafts and
 damping, gearlib's computed mesh stiffness, friction) at the same speeds:
 below, at and above the main resonance.  The reference integrates the
 equations with scipy's DOP853 at rtol 1e-10 from the mean-load equilibrium
@@ -24,7 +24,7 @@ REFERENCE_PERIODS = 25
 def main() -> None:
     with warnings.catch_warnings():
         warnings.simplefilter("ignore")
-        system = load_case("nasa-baseline").gear_system()
+        system = load_case("nasa-baseline-computed").gear_system()
     print(f"{'speed':>8s} {'gearlib DF':>11s} {'reference DF':>13s} {'difference':>11s} {'gearlib':>10s} {'reference':>10s} {'ratio':>8s}")
     total_fast = total_slow = 0.0
     for rpm in SPEEDS_RPM:
