@@ -1133,23 +1133,23 @@ def figure_dynamic_load(responses, static_cycle=None) -> Figure:
 # ---------------------------------------------------------------------------
 
 
-def draw_branches(ax, sweep, color="C0", label="gearlib", lw=2.0, separation=True, down_color=None):
+def draw_branches(ax, sweep, color="C0", label="gearlib", lw=2.0, separation=True, down_color=None, ls="-"):
     """Dynamic factor against speed: each branch of a two-way sweep, and its jumps.
 
-    The branch swept up is drawn solid; where the branch swept down differs
-    from it (a band of coexisting solutions) that one is drawn dashed; each
-    jump is a vertical arrow from the branch's last dynamic factor to the
-    one it lands on.  A one-direction sweep is one solid line.  With
-    ``separation``, a tick along the bottom marks each speed where the teeth
-    separate (on the envelope).
+    The branch swept up is drawn in ``ls`` (solid); where the branch swept
+    down differs from it (a band of coexisting solutions) that one is drawn
+    dashed, in ``down_color``; each jump is a vertical arrow from the
+    branch's last dynamic factor to the one it lands on.  A one-direction
+    sweep is one line.  With ``separation``, a tick along the bottom marks
+    each speed where the teeth separate (on the envelope).
     """
     down_color = down_color or color
     order = np.argsort(sweep.speed_rpm, kind="stable")
     speed = sweep.speed_rpm[order]
     if sweep.up is None or sweep.down is None:
-        ax.plot(speed, sweep.dynamic_factor[order], color=color, lw=lw, label=label)
+        ax.plot(speed, sweep.dynamic_factor[order], color=color, lw=lw, ls=ls, label=label)
     else:
-        ax.plot(speed, sweep.up.dynamic_factor[order], color=color, lw=lw, label=f"{label}, swept up")
+        ax.plot(speed, sweep.up.dynamic_factor[order], color=color, lw=lw, ls=ls, label=f"{label}, swept up")
         apart = sweep.coexistence[order]
         if apart.any():
             ax.plot(speed, np.where(apart, sweep.down.dynamic_factor[order], np.nan), color=down_color, lw=lw, ls="--",
@@ -1163,29 +1163,51 @@ def draw_branches(ax, sweep, color="C0", label="gearlib", lw=2.0, separation=Tru
                 label="teeth separate (envelope)")
 
 
-def figure_dynamic_factor(sweep, critical_speeds=None, title: str | None = None) -> Figure:
-    """Figure III.4 (reproduced): dynamic factor against speed, both branches, the jumps and the resonances marked."""
+def figure_dynamic_factor(sweep, critical_speeds=None, label: str = "gearlib", compare=None, title: str | None = None) -> Figure:
+    """Figure III.4 (reproduced): dynamic factor against speed, both branches, the jumps and the resonances marked.
+
+    Parameters
+    ----------
+    sweep : gearlib.study.SweepResult
+        The sweep drawn first (:func:`draw_branches`: swept up solid, swept
+        down dashed where it differs, jumps as arrows).
+    critical_speeds : array_like or None
+        Critical speeds to mark, dashed. [rpm]
+    label : str
+        Legend label of ``sweep``.
+    compare : dict or None
+        ``{label: (sweep, critical_speeds)}``: further systems drawn beside it
+        (thinner, dash-dotted, their critical speeds dotted, their peaks
+        annotated to the left), e.g. the same system on another mesh stiffness.
+    title : str or None
+        The figure's title (default: Figure III.4's).
+    """
     fig, ax = plt.subplots(figsize=(8, 4.6), layout="constrained")
-    draw_branches(ax, sweep, down_color="C1")
-    branch = sweep.branch
-    for peak in sweep.peaks:
-        if peak.kind in ("main", "parametric"):
-            on = branch[int(np.flatnonzero(sweep.speed_rpm == peak.speed_rpm)[0])]
-            where = {"down": ", swept down", "up": ", swept up"}.get(on, "") if sweep.direction == "both" else ""
-            ax.annotate(
-                f"{peak.kind} resonance{where}\n{peak.speed_rpm:.0f} rpm, DF {peak.dynamic_factor:.2f}",
-                (peak.speed_rpm, peak.dynamic_factor), xytext=(12, 8), textcoords="offset points", fontsize=8,
-                arrowprops=dict(arrowstyle="-", color="0.4"),
-            )
-    if critical_speeds is not None:
-        for n in critical_speeds:
-            if sweep.speed_rpm[0] <= n <= sweep.speed_rpm[-1]:
-                ax.axvline(n, color="0.5", ls="--", lw=0.8)
-                ax.annotate(f"critical {n:.0f} rpm", (n, 1.0), xycoords=("data", "axes fraction"), xytext=(2, -12), textcoords="offset points", fontsize=8, color="0.4")
+    series = [(label, sweep, critical_speeds, ("C0", "C1"), "-", 1)] + [
+        (name, other, speeds, (f"C{2 * k + 2}", f"C{2 * k + 3}"), "-.", -1) for k, (name, (other, speeds)) in enumerate((compare or {}).items())]
+    for k, (name, result, speeds, (color, down_color), style, side) in enumerate(series):
+        draw_branches(ax, result, color=color, label=name, lw=2 if k == 0 else 1.4, separation=k == 0, down_color=down_color, ls=style)
+        branch = result.branch
+        for peak in result.peaks:
+            if peak.kind in ("main", "parametric"):
+                on = branch[int(np.flatnonzero(result.speed_rpm == peak.speed_rpm)[0])]
+                where = {"down": ", swept down", "up": ", swept up"}.get(on, "") if result.direction == "both" else ""
+                ax.annotate(
+                    f"{peak.kind} resonance{where}\n{peak.speed_rpm:.0f} rpm, DF {peak.dynamic_factor:.2f}",
+                    (peak.speed_rpm, peak.dynamic_factor), xytext=(12 * side, 8), textcoords="offset points", fontsize=8,
+                    ha="left" if side > 0 else "right", color="k" if k == 0 else color,
+                    arrowprops=dict(arrowstyle="-", color="0.4" if k == 0 else color),
+                )
+        if speeds is not None:
+            for n in speeds:
+                if result.speed_rpm.min() <= n <= result.speed_rpm.max():
+                    ax.axvline(n, color="0.5" if k == 0 else color, ls="--" if k == 0 else ":", lw=0.8)
+                    ax.annotate(f"critical {n:.0f} rpm", (n, 1.0), xycoords=("data", "axes fraction"), xytext=(2 * side, -12 - 11 * k),
+                                textcoords="offset points", fontsize=8, ha="left" if side > 0 else "right", color="0.4" if k == 0 else color)
     ax.set_xlabel("pinion speed [rpm]")
     ax.set_ylabel("dynamic factor (dynamic / static load)")
-    ax.set_ylim(bottom=0, top=1.15 * float(np.nanmax(sweep.dynamic_factor)))
-    ax.legend(fontsize=8, loc="upper right")
+    ax.set_ylim(bottom=0, top=max(float(np.nanmax(result.dynamic_factor)) for _, result, *_ in series) * 1.25)
+    ax.legend(fontsize=8, loc="center right")
     fig.suptitle(title or "Figure III.4 (reproduced): dynamic load response against speed", fontsize=11)
     return fig
 
