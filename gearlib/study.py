@@ -797,8 +797,12 @@ def compare_systems(cases: dict, speeds_rpm, *, progress: bool = False) -> tuple
         dynamics uses), ``computed_mean_mesh_stiffness_N_per_m`` (gearlib's
         model), ``stiffness_scale`` [-], ``critical_speed_rpm`` (the mesh
         mode, the highest of the three, §III.2), ``main_resonance_rpm`` and
-        ``main_dynamic_factor``, ``parametric_resonance_rpm`` and
-        ``parametric_dynamic_factor`` (NaN where the sweep shows none).
+        ``main_dynamic_factor`` (of the envelope of both branches),
+        ``parametric_resonance_rpm`` and ``parametric_dynamic_factor``;
+        ``up_resonance_rpm`` and ``up_dynamic_factor`` (the highest point
+        swept up); ``band_low_rpm`` and ``band_high_rpm`` (the widest band of
+        coexisting solutions); ``jump_up_rpm`` and ``jump_down_rpm`` (where
+        the upward and downward sweeps jump).  NaN where the sweep shows none.
     sweeps : dict
         ``{label: SweepResult}``.
     """
@@ -809,6 +813,10 @@ def compare_systems(cases: dict, speeds_rpm, *, progress: bool = False) -> tuple
         peaks = {p.kind: p for p in reversed(sweep.peaks)}  # the highest of each kind
         main, parametric = peaks.get("main"), peaks.get("parametric")
         sweeps[label] = sweep
+        upward = sweep.up if sweep.up is not None else sweep
+        k = int(np.argmax(upward.dynamic_factor))
+        band = max(sweep.bands, key=lambda b: b[1] - b[0], default=(np.nan, np.nan))
+        jumps = {j.direction: j.speed_rpm for j in sweep.jumps if band[0] - 1e-9 <= j.bracket_rpm[0] <= band[1] + 1e-9}
         rows[label] = {
             "mean_mesh_stiffness_N_per_m": system.mesh.mean,
             "computed_mean_mesh_stiffness_N_per_m": case.computed_mean_mesh_stiffness,
@@ -818,6 +826,12 @@ def compare_systems(cases: dict, speeds_rpm, *, progress: bool = False) -> tuple
             "main_dynamic_factor": main.dynamic_factor if main else np.nan,
             "parametric_resonance_rpm": parametric.speed_rpm if parametric else np.nan,
             "parametric_dynamic_factor": parametric.dynamic_factor if parametric else np.nan,
+            "up_resonance_rpm": float(upward.speed_rpm[k]),
+            "up_dynamic_factor": float(upward.dynamic_factor[k]),
+            "band_low_rpm": band[0],
+            "band_high_rpm": band[1],
+            "jump_up_rpm": jumps.get("up", np.nan),
+            "jump_down_rpm": jumps.get("down", np.nan),
         }
     return pd.DataFrame(rows).T, sweeps
 
