@@ -103,7 +103,7 @@ def remark_4_and_12(pitch: dict) -> tuple[Verdict, Verdict]:
     contact ratio), lower dynamic factor.  ``pitch``: ``{diametral pitch [1/in]: sweep}``."""
     up = [up_peak(s)[1] for s in pitch.values()]
     env = [envelope_peak(s)[1] for s in pitch.values()]
-    pitches = ", ".join(f"{p:g}" for p in pitch)
+    pitches = f"{min(pitch):g} and {max(pitch):g}"
     numbers = {"diametral_pitch": list(pitch), "up_peaks": up, "envelope_peaks": env}
     four = Verdict("4", up[0] - up[-1] > 0.2,
                    f"swept up, the peak dynamic factor falls from {up[0]:.2f} to {up[-1]:.2f} between Pd {pitches} "
@@ -176,7 +176,8 @@ def remark_9(damping: dict, with_friction: SweepResult, without_friction: SweepR
     friction = envelope_peak(with_friction)[1] - envelope_peak(without_friction)[1]
     return Verdict("9", at_peak > 0.5 and at_peak > 10 * far,
                    f"damping ratio {min(damping):g} -> {max(damping):g} lowers the envelope's peak by {at_peak:.2f} "
-                   f"and the response far above resonance by {far:.3f}; friction changes the peak by {friction:+.3f}",
+                   f"and the response far above resonance by {far:.3f}; friction {'lowers' if friction < 0 else 'raises'} the "
+                   f"peak by {abs(friction):.2f}",
                    {"at_peak": at_peak, "far": far, "friction": friction})
 
 
@@ -210,7 +211,7 @@ def remark_11(shafts: dict, inertia: dict) -> tuple[Verdict, Verdict, Verdict]:
     on the gear inertia at equal speeds below resonance, and on the gear inertia's peaks."""
     shaft_peaks = [envelope_peak(s)[1] for s in shafts.values()]
     spread = max(shaft_peaks) / min(shaft_peaks) - 1
-    minimal = Verdict("11", spread < 0.01, f"shaft stiffness {min(shafts):.3g}-{max(shafts):.3g} N m/rad changes the envelope's "
+    minimal = Verdict("11", spread < 0.01, f"shaft stiffness {min(shafts):.0f} to {max(shafts):.0f} N m/rad changes the envelope's "
                       f"peak by {100 * spread:.1f} % ({_listed(shaft_peaks, 3)})", {"shaft_peaks": shaft_peaks})
     up = [up_peak(s)[1] for s in inertia.values()]
     env = [envelope_peak(s)[1] for s in inertia.values()]
