@@ -1153,7 +1153,7 @@ def draw_branches(ax, sweep, color="C0", label="gearlib", lw=2.0, separation=Tru
         apart = sweep.coexistence[order]
         if apart.any():
             ax.plot(speed, np.where(apart, sweep.down.dynamic_factor[order], np.nan), color=down_color, lw=lw, ls="--",
-                    label=f"{label}, swept down (where it differs)")
+                    label=f"{label}, swept down")
         for jump in sweep.jumps:
             ax.annotate("", xy=(jump.speed_rpm, jump.dynamic_factor_after), xytext=(jump.speed_rpm, jump.dynamic_factor_before),
                         arrowprops=dict(arrowstyle="-|>", color=color if jump.direction == "up" else down_color, lw=1.0, shrinkA=0, shrinkB=0))
@@ -1182,7 +1182,7 @@ def figure_dynamic_factor(sweep, critical_speeds=None, label: str = "gearlib", c
     title : str or None
         The figure's title (default: Figure III.4's).
     """
-    fig, ax = plt.subplots(figsize=(8, 4.6), layout="constrained")
+    fig, ax = plt.subplots(figsize=(8, 5.4 if compare else 4.6), layout="constrained")
     series = [(label, sweep, critical_speeds, ("C0", "C1"), "-", 1)] + [
         (name, other, speeds, (f"C{2 * k + 2}", f"C{2 * k + 3}"), "-.", -1) for k, (name, (other, speeds)) in enumerate((compare or {}).items())]
     for k, (name, result, speeds, (color, down_color), style, side) in enumerate(series):
@@ -1207,7 +1207,10 @@ def figure_dynamic_factor(sweep, critical_speeds=None, label: str = "gearlib", c
     ax.set_xlabel("pinion speed [rpm]")
     ax.set_ylabel("dynamic factor (dynamic / static load)")
     ax.set_ylim(bottom=0, top=max(float(np.nanmax(result.dynamic_factor)) for _, result, *_ in series) * 1.25)
-    ax.legend(fontsize=8, loc="center right")
+    if compare:  # below the axes: inside, it would cover the curves or the annotations
+        fig.legend(*ax.get_legend_handles_labels(), fontsize=7.5, loc="outside lower center", ncol=2)
+    else:
+        ax.legend(fontsize=8, loc="upper right")
     fig.suptitle(title or "Figure III.4 (reproduced): dynamic load response against speed", fontsize=11)
     return fig
 
@@ -1295,7 +1298,11 @@ def draw_comparison(ax, sweep, ratings: dict, digitized=()):
     digitized : sequence of gearlib.datasets.DigitizedCurve
         Digitized data, drawn as markers with their source in the legend.
     """
-    ax.plot(sweep.speed_rpm, sweep.dynamic_factor, color="k", lw=2.2, label="gearlib simulation (this model)")
+    two_way = sweep.direction == "both"
+    ax.plot(sweep.speed_rpm, sweep.dynamic_factor, color="k", lw=2.2,
+            label="gearlib simulation, envelope of both branches" if two_way else "gearlib simulation (this model)")
+    if two_way:
+        ax.plot(sweep.up.speed_rpm, sweep.up.dynamic_factor, color="0.45", lw=1.0, ls=":", label="gearlib, swept up only")
     styles = ["--", "-.", ":", (0, (5, 2)), (0, (3, 1, 1, 1))]
     for k, (label, ratio) in enumerate(rating_curves(ratings).items()):
         ax.plot(sweep.speed_rpm, ratio, lw=1.6, ls=styles[k % len(styles)], label=label)
