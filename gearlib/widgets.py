@@ -227,6 +227,10 @@ BUSY_STYLE = f"<style>.{BUSY_CLASS} {{opacity: 0.45; transition: opacity 0.1s}}<
 _COMPUTE_LOCK = threading.RLock()
 
 
+LIVE_PNG_COMPRESSION = 1
+"""zlib level of the explorers' live PNGs (0-9; the static players keep matplotlib's default). [-]"""
+
+
 class Explorer:
     """Base of the chapter explorers: controls, a readout, and one figure.
 
@@ -450,10 +454,13 @@ class Explorer:
         """The figure as the PNG the explorer shows (at the figure's resolution, its own fixed margins).
 
         Rendered once, without ``bbox_inches="tight"`` (which Jupyter's
-        inline display of a figure uses, and which draws the figure twice).
+        inline display of a figure uses, and which draws the figure twice),
+        and compressed at zlib level 1: a live image is shown once, and the
+        default level 6 costs a third of the redraw (0.37 against 0.26 s for
+        the geometry explorer here) for 7 % less data.
         """
         buffer = io.BytesIO()
-        self.figure.savefig(buffer, format="png", dpi=self.figure.dpi)
+        self.figure.savefig(buffer, format="png", dpi=self.figure.dpi, pil_kwargs={"compress_level": LIVE_PNG_COMPRESSION})
         return buffer.getvalue()
 
     def _publish(self) -> None:
