@@ -286,8 +286,12 @@ def test_compare_systems_and_figure(report, computed):
         assert row.critical_speed_rpm == pytest.approx(case.gear_system().modal().critical_speeds[-1], rel=1e-12)
         assert row.main_resonance_rpm == sweep.speed_rpm[np.argmax(sweep.dynamic_factor)]
         assert row.main_dynamic_factor == sweep.dynamic_factor.max()
+        k = int(np.argmax(sweep.up.dynamic_factor))
+        assert (row.up_resonance_rpm, row.up_dynamic_factor) == (sweep.speed_rpm[k], sweep.up.dynamic_factor[k])
     assert table.loc["report", "critical_speed_rpm"] == pytest.approx(8688, rel=1e-4)  # report §III.3
-    assert table.loc["report", "main_resonance_rpm"] > table.loc["computed", "main_resonance_rpm"]
+    # swept up, the stiffer report system resonates higher (on this coarse grid the envelope's peaks both sit at
+    # its lower end, on the upper branches)
+    assert table.loc["report", "up_resonance_rpm"] > table.loc["computed", "up_resonance_rpm"]
     figure = figure_dynamic_factor(sweeps["report"], [8688.7], label="report", compare={"computed": (sweeps["computed"], [7684.0])})
     labels = [line.get_label() for line in figure.axes[0].get_lines()]
-    assert "report" in labels and "computed" in labels
+    assert "report, swept up" in labels and "computed, swept up" in labels
