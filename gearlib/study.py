@@ -423,14 +423,17 @@ def _branch(system, speeds, order, linear, solver_options, label, bar) -> tuple[
             for i in order:
                 rpm = speeds[i]
                 start = _predicted_start(responses, rpm)
+                if start is None and linear[i] is None and responses:
+                    start = responses[-1].initial_state  # the teeth begin to separate here: continue from the last orbit
                 try:
                     if start is None and linear[i] is not None:
                         response = linear[i]
                     else:
                         response = steady_state(system, rpm, initial_state=start, **solver_options)
                         if not response.periodic and start is not None:
-                            response = (_in_smaller_steps(system, responses[-1], rpm, solver_options)
-                                        or _retried(system, rpm, start, linear[i], response, solver_options))
+                            stepped = _in_smaller_steps(system, responses[-1], rpm, solver_options)
+                            response = stepped or _retried(system, rpm, start, linear[i], response, solver_options,
+                                                           settle_again=not responses[-1].separated)
                 except ValueError as exc:
                     if not label or type(exc) is not ValueError:  # keep subclasses (CaseError) as they are
                         raise
@@ -572,16 +575,18 @@ def _in_smaller_steps(system, last, rpm, solver_options):
     return None
 
 
-def _retried(system, rpm, start, linear, continued, solver_options):
+def _retried(system, rpm, start, linear, continued, solver_options, settle_again=True):
     """A continued orbit that is not periodic: settle longer from the same start, or start afresh.
 
     Where the branch being followed ends (a fold of the response curve),
     Newton from the previous speed's orbit either finds no periodic solution
-    nearby, and a longer settling from the same start is tried first, or it
-    converges to the unstable orbit between the branches.  The attracting
-    solution is then the one reached from the static state (a jump).
+    nearby, and a longer settling from the same start is tried first (unless
+    ``settle_again`` is False: smaller continuation steps have already
+    failed), or it converges to the unstable orbit between the branches.
+    The attracting solution is then the one reached from the static state (a
+    jump).
     """
-    if not continued.converged and "settling_periods" not in solver_options:
+    if settle_again and not continued.converged and "settling_periods" not in solver_options:
         continued = steady_state(system, rpm, initial_state=start, settling_periods=RETRY_SETTLING_PERIODS, **solver_options)
         if continued.periodic:
             return continued
