@@ -20,7 +20,7 @@ import scipy.linalg
 from .. import dynamics  # the package: its module settings are read at call time
 from .contact import BACK_SIDE, CONTACT, SEPARATED, X
 from .kernel import period_map
-from .response import _linear_response
+from .response import _linear_responses
 from .system import GearSystem, _generators, _kept_on, _load_scale, _scale
 
 
@@ -285,24 +285,22 @@ def _linear_group(system, basis: _ContactEigenbasis, speeds: np.ndarray, m: int)
     z_end = (vec[n - 1][None] @ (growth[:, n - 1] * w[:, n - 1])[..., None])[..., 0].real
     stiffness, damping = system.mesh.stiffness, system.mesh_damping
     force = stiffness[None, :, None] * x + damping * v  # (S, n, m+1)
-    responses = []
     static_scale = _scale(system, speeds[0])  # y and y' scales: y' scales with the mesh frequency
     scales = np.concatenate([np.broadcast_to(static_scale[:3], (speeds.size, 3)), static_scale[3:][None, :] * (speeds / speeds[0])[:, None]], axis=1)
     residuals = np.max(np.abs(z_end[:, :6] - z0[:, :6]) / scales, axis=1)
     all_multipliers = np.abs(np.linalg.eigvals(period_map[:, :6, :6]))
-    for s, rpm in enumerate(speeds):
-        deflection = x[s, :, :m].reshape(-1)
-        if not np.all(np.isfinite(deflection)) or deflection.min() <= 0.0:
-            responses.append(None)
-            continue
-        residual, multipliers = float(residuals[s]), all_multipliers[s]
-        if multipliers.max() > 1.0 - dynamics.MARGINAL_MULTIPLIER:  # marginal or unstable: the substep solve decides
-            responses.append(None)
-            continue
-        ends = force[s, :, m]
-        samples = force[s, :, :m].reshape(-1)
-        response = _linear_response(system, rpm, periods[s], m, samples, deflection, ends, residual, multipliers, z0[s])
-        responses.append((response, float(multipliers.max())))
+    deflection = x[:, :, :m].reshape(speeds.size, -1)
+    largest = all_multipliers.max(axis=1)
+    # in contact throughout, and not marginal or unstable (there the substep solve decides)
+    kept = np.flatnonzero(np.all(np.isfinite(deflection), axis=1) & (deflection.min(axis=1) > 0.0)
+                          & (largest <= 1.0 - dynamics.MARGINAL_MULTIPLIER))
+    responses = [None] * speeds.size
+    if kept.size == 0:
+        return responses
+    built = _linear_responses(system, speeds[kept], periods[kept], m, force[kept, :, :m].reshape(kept.size, n * m), deflection[kept],
+                              force[kept, :, m], residuals[kept], all_multipliers[kept], z0[kept])
+    for s, response in zip(kept, built):
+        responses[s] = (response, float(largest[s]))
     return responses
 
 

@@ -117,50 +117,68 @@ class DynamicResponse:
 
 def _response(system, speed_rpm, period, m, recording, iterations, residual, converged, stable, method, z0):
     """A :class:`DynamicResponse` from the recorded period of a substep solve (a ``propagation._Recording``)."""
-    return _build_response(system, speed_rpm, period, m, recording.loads, recording.states[:, X], recording.end_loads,
-                           bool(np.any(recording.modes == BACK_SIDE)), iterations, residual, converged, stable, method, z0)
+    return _build_responses(system, np.array([speed_rpm]), np.array([period]), m, recording.loads[None], recording.states[None, :, X],
+                            recording.end_loads[None], [bool(np.any(recording.modes == BACK_SIDE))], [iterations], [residual],
+                            [converged], [stable], method, z0[None])[0]
 
 
-def _linear_response(system, speed_rpm, period, m, loads, deflection, ends, residual, multipliers, z0):
-    """A :class:`DynamicResponse` of an in-contact orbit of the batched solve (one linear solve, no back-side contact)."""
-    converged = residual < dynamics.LINEAR_RESIDUAL_TOLERANCE
-    stable = bool(np.all(multipliers < 1.0 + dynamics.STABILITY_TOLERANCE))
-    return _build_response(system, speed_rpm, period, m, loads, deflection, ends, False, 1, residual, converged, stable, "shooting", z0.copy())
+def _linear_responses(system, speeds_rpm, periods, m, loads, deflection, ends, residuals, multipliers, z0):
+    """:class:`DynamicResponse` of in-contact orbits of the batched solve (one linear solve each, no back-side contact).
+
+    Arrays have one row per speed: ``loads``, ``deflection`` (S, n m), ``ends`` (S, n), ``residuals`` (S,),
+    ``multipliers`` (S, 6), ``z0`` (S, 7).
+    """
+    count = len(speeds_rpm)
+    converged = np.asarray(residuals) < dynamics.LINEAR_RESIDUAL_TOLERANCE
+    stable = np.all(np.asarray(multipliers) < 1.0 + dynamics.STABILITY_TOLERANCE, axis=1)
+    return _build_responses(system, speeds_rpm, periods, m, loads, deflection, ends, [False] * count, [1] * count, residuals,
+                            converged, stable, "shooting", np.array(z0, copy=True))
 
 
-def _build_response(system, speed_rpm, period, m, loads, x, ends, back_side, iterations, residual, converged, stable, method, z0):
-    """The fields of a :class:`DynamicResponse` from the substep samples of force ``loads`` [N] and
-    deflection ``x`` [m] and the interval-end forces ``ends`` [N] over one mesh period."""
+def _build_responses(system, speeds_rpm, periods, m, loads, x, ends, back_side, iterations, residuals, converged, stable, method, z0):
+    """:class:`DynamicResponse` of several speeds (one row each) from the substep samples of force ``loads``
+    [N] and deflection ``x`` [m] (S, n m), and the interval-end forces ``ends`` [N] (S, n), over one mesh
+    period; the rest are per-speed sequences.  The fields are computed for all the rows at once."""
     n = system.mesh.intervals
-    separation = (x <= 0.0).reshape(n, m).any(axis=1)
+    count = len(speeds_rpm)
+    load = float(system.transmitted_load)
+    apart = x <= 0.0
+    separation = apart.reshape(count, n, m).any(axis=2)
+    separated = apart.any(axis=1)
+    dynamic_factor = ends.max(axis=1) / load
+    peak_factor = np.maximum(loads.max(axis=1), ends.max(axis=1)) / load
+    time = np.arange(n * m)[None, :] * (np.asarray(periods, dtype=float) / (n * m))[:, None]
     tooth_roll = tooth_load = tooth_separation = None
     if system.tooth_path is not None and system.mesh.pair_stiffness is not None:
         roll_a, roll_b, in_b = system.tooth_path
         share = system.mesh.pair_stiffness / system.mesh.stiffness
         tooth_roll = np.concatenate([roll_a, roll_b[in_b]])
-        tooth_load = np.concatenate([share[0] * ends, (share[1] * ends)[in_b]])
-        tooth_separation = np.concatenate([separation, separation[in_b]])
-    return DynamicResponse(
-        speed_rpm=float(speed_rpm),
-        static_load=float(system.transmitted_load),
-        roll_angle=system.roll_angles,
-        dynamic_load=ends,
-        time=np.arange(n * m) * period / (n * m),
-        load_samples=loads,
-        deflection_samples=x,
-        dynamic_factor=float(ends.max() / system.transmitted_load),
-        peak_factor=float(max(loads.max(), ends.max()) / system.transmitted_load),
-        separated=bool(np.any(x <= 0.0)),
-        separation=separation,
-        back_side_contact=back_side,
-        tooth_roll_angle=tooth_roll,
-        tooth_load=tooth_load,
-        tooth_separation=tooth_separation,
-        iterations=int(iterations),
-        residual=residual,
-        converged=bool(converged),
-        stable=stable,
-        method=method,
-        substeps=m,
-        initial_state=z0,
-    )
+        tooth_load = np.concatenate([share[0] * ends, (share[1] * ends)[:, in_b]], axis=1)
+        tooth_separation = np.concatenate([separation, separation[:, in_b]], axis=1)
+    return [
+        DynamicResponse(
+            speed_rpm=float(speeds_rpm[s]),
+            static_load=load,
+            roll_angle=system.roll_angles,
+            dynamic_load=ends[s],
+            time=time[s],
+            load_samples=loads[s],
+            deflection_samples=x[s],
+            dynamic_factor=float(dynamic_factor[s]),
+            peak_factor=float(peak_factor[s]),
+            separated=bool(separated[s]),
+            separation=separation[s],
+            back_side_contact=bool(back_side[s]),
+            tooth_roll_angle=tooth_roll,
+            tooth_load=None if tooth_load is None else tooth_load[s],
+            tooth_separation=None if tooth_separation is None else tooth_separation[s],
+            iterations=int(iterations[s]),
+            residual=float(residuals[s]),
+            converged=bool(converged[s]),
+            stable=bool(stable[s]),
+            method=method,
+            substeps=m,
+            initial_state=z0[s],
+        )
+        for s in range(count)
+    ]
