@@ -259,7 +259,9 @@ class Case:
         The motor and the load default to three times the adjacent gear's
         inertia (the report's §III.3 ratio, 0.08841 = 3 x 0.02947 lb in s^2);
         the shafts add half their own inertia to each end.  Friction comes
-        from ``[lubrication]`` at ``[operation] speed``.
+        from ``[lubrication]`` at ``[operation] speed``.  The mesh stiffness is
+        gearlib's computed curve, scaled to ``[mesh] stiffness`` when the case
+        gives one (:attr:`stiffness_scale`).
         """
         from .dynamics import GearSystem
 
