@@ -484,8 +484,10 @@ class Solutions:
 
 SOLUTION_SEARCH_SPAN = (0.5, 2.0)
 """Speeds, as multiples of the speed asked, from which :func:`solutions_at` sweeps up and down to it. [-]"""
-SOLUTION_SEARCH_POINTS = 40
-"""Speeds of each of those sweeps (about 1-4 % of the speed apart). [-]"""
+SOLUTION_SEARCH_POINTS = 20
+"""Speeds of each of those sweeps (2.6-5 % of the speed apart; a continuation step that fails is
+retried in smaller steps, so on the report's system 16, 25 and 40 points find the same solutions
+at 4800-7200 rpm). [-]"""
 
 
 def solutions_at(system: GearSystem, speed_rpm: float, **solver_options) -> Solutions:
