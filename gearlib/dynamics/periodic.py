@@ -52,6 +52,12 @@ def steady_state(
 ) -> DynamicResponse:
     """Periodic steady-state response at one pinion speed.
 
+    This is one periodic orbit: the one reached from the static state (or
+    from ``initial_state``).  Where the teeth separate, a second stable orbit
+    can coexist at the same speed (the upper branch of a run-down);
+    :func:`gearlib.study.solutions_at` finds both, and
+    :func:`gearlib.study.speed_sweep` follows both branches over speed.
+
     Parameters
     ----------
     system : GearSystem
