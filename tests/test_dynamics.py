@@ -52,13 +52,26 @@ def simple_system(curve=None, **kw):
 
 @pytest.mark.parametrize("rpm", [3000.0, 7600.0, 12000.0])  # below, at (separating) and above the main resonance
 def test_agrees_with_solve_ivp_reference(system, rpm):
+    """The orbit is a periodic solution of the same equations: solve_ivp (DOP853, rtol 1e-10, evaluating the
+    right-hand side directly) started on it comes back to it after 3 mesh periods, to 1e-6."""
     fast = steady_state(system, rpm)
-    slow = reference_response(system, rpm, periods=25)
+    slow = reference_response(system, rpm, periods=3, initial_state=fast.initial_state)
     assert fast.converged and fast.stable
-    assert fast.dynamic_factor == pytest.approx(slow.max() / system.transmitted_load, rel=0.005)
-    np.testing.assert_allclose(fast.dynamic_load, slow, atol=0.005 * system.transmitted_load)
+    assert fast.dynamic_factor == pytest.approx(slow.max() / system.transmitted_load, rel=1e-6)
+    np.testing.assert_allclose(fast.dynamic_load, slow, atol=1e-6 * system.transmitted_load)
     if not fast.separated:
         assert fast.residual < 1e-8
+
+
+def test_the_static_state_leads_to_the_same_orbit(system):
+    """From rest at the static state, 25 mesh periods of solve_ivp reach the separating orbit steady_state
+    finds at 7600 rpm (above the band of coexisting solutions, so the orbit is the only one); 0.5 %:
+    the lightly damped shaft modes have not quite died out after 25 periods."""
+    fast = steady_state(system, 7600.0)
+    assert fast.separated
+    slow = reference_response(system, 7600.0, periods=25)
+    assert fast.dynamic_factor == pytest.approx(slow.max() / system.transmitted_load, rel=0.005)
+    np.testing.assert_allclose(fast.dynamic_load, slow, atol=0.005 * system.transmitted_load)
 
 
 @pytest.mark.parametrize("rpm", [500.0, 20000.0])
