@@ -86,6 +86,8 @@ sphinx:
     # The folder must not be called _static: Jupyter Book would add every .js in it
     # to every page. book/_js holds the book's own script (committed).
     html_static_path: ["_vendor", "book/_js"]
+    html_js_files:                # on every page
+      - sidebar-toggles.js        # the sidebar buttons (see the file)
     mathjax_path: mathjax/tex-mml-chtml.js
     mathjax3_config:              # also $...$, as in JupyterLab, for LaTeX in widget labels
       tex:

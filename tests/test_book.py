@@ -410,3 +410,59 @@ def test_chapter_ends_with_exercises_and_hidden_solutions(path):
     solutions = [c for c in cells if c["cell_type"] == "code" and "hide-cell" in c.get("metadata", {}).get("tags", [])]
     assert 2 <= len(solutions) <= 4, f"{path.name}: {len(solutions)} exercise solutions"
     assert any("## Exercises" in "".join(c["source"]) for c in cells if c["cell_type"] == "markdown")
+
+
+# Issue 15: the sidebar buttons open and close the chapter list and the page's contents at every width.
+SIDEBAR_WIDTHS = (1280, 800, 390)
+SIDEBAR_PAGES = ("book/intro", "notebooks/05_parametric_study")
+
+SIDEBAR_STATE = """(kind) => {
+  const dialog = document.getElementById(`pst-${kind}-sidebar-modal`);
+  const visible = Array.from(document.querySelectorAll(`.${kind}-toggle`)).filter((b) => {
+    const r = b.getBoundingClientRect(); const s = getComputedStyle(b);
+    return r.width > 0 && r.height > 0 && s.visibility !== "hidden" && s.display !== "none";
+  });
+  const links = dialog ? Array.from(dialog.querySelectorAll("a")).filter((a) => a.getBoundingClientRect().width > 0).length : 0;
+  return {open: !!(dialog && dialog.open), links: links, visible_buttons: visible.length};
+}"""
+
+
+@pytest.mark.parametrize("width", SIDEBAR_WIDTHS)
+@pytest.mark.parametrize("docname", SIDEBAR_PAGES)
+def test_sidebar_buttons_open_and_close(chromium, served_book, book, docname, width):
+    """The "toggle primary sidebar" (chapter list) and "on this page" buttons work at 1280, 800 and 390 px:
+    below 992 px each opens its panel and Escape closes it; wider, the chapter list's button collapses
+    and restores the list (the contents panel is then in the page, without a button).  pydata-sphinx-theme
+    0.17 wires only a hidden header button; book/_js/sidebar-toggles.js forwards the visible ones to it."""
+    context = chromium.new_context(viewport={"width": width, "height": 900})
+    page = context.new_page()
+    page.set_default_timeout(30_000)
+    try:
+        page.goto(served_book + f"{docname}.html", wait_until="load")
+        if width >= 992:  # wide: the chapter list is in the page, and its button collapses and restores it
+            shown = "() => !document.getElementById('pst-primary-sidebar').classList.contains('pst-sidebar-hidden')"
+            assert page.evaluate(shown) and page.locator("#pst-primary-sidebar a").first.is_visible()
+            button = [b for b in page.locator(".primary-toggle").all() if b.is_visible()][0]
+            button.click()
+            page.wait_for_function(f"() => !({shown})()")
+            SCREENSHOTS.mkdir(parents=True, exist_ok=True)
+            page.screenshot(path=str(SCREENSHOTS / f"sidebar-primary-collapsed-{docname.replace('/', '-')}-{width}.png"))
+            button.click()
+            page.wait_for_function(shown)
+        for kind in ("primary", "secondary") if width < 992 else ("secondary",):
+            before = page.evaluate(SIDEBAR_STATE, kind)
+            if kind == "secondary" and before["visible_buttons"] == 0:
+                continue  # a page with no contents panel at this width shows it inline
+            assert before["visible_buttons"] >= 1 and not before["open"], (kind, width, before)
+            buttons = page.locator(f".{kind}-toggle").all()
+            visible = [b for b in buttons if b.is_visible()]
+            visible[0].click()
+            page.wait_for_function(f"() => document.getElementById('pst-{kind}-sidebar-modal').open")
+            opened = page.evaluate(SIDEBAR_STATE, kind)
+            assert opened["open"] and opened["links"] > 0, (kind, width, opened)
+            SCREENSHOTS.mkdir(parents=True, exist_ok=True)
+            page.screenshot(path=str(SCREENSHOTS / f"sidebar-{kind}-{docname.replace('/', '-')}-{width}.png"))
+            page.keyboard.press("Escape")
+            page.wait_for_function(f"() => !document.getElementById('pst-{kind}-sidebar-modal').open")
+    finally:
+        context.close()
