@@ -88,6 +88,8 @@ sphinx:
     html_static_path: ["_vendor", "book/_js"]
     html_js_files:                # on every page
       - sidebar-toggles.js        # the sidebar buttons (see the file)
+    html_css_files:               # on every page
+      - book.css                  # wide equations, tables and code scroll, with a visible bar (see the file)
     mathjax_path: mathjax/tex-mml-chtml.js
     mathjax3_config:              # also $...$, as in JupyterLab, for LaTeX in widget labels
       tex:

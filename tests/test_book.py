@@ -303,7 +303,8 @@ def chromium():
     if sync_playwright is None:
         _skip_or_fail("the playwright package is not installed (it is in requirements.txt)")
     with sync_playwright() as playwright:
-        browser = playwright.chromium.launch(executable_path=str(CHROMIUM), args=CHROMIUM_ARGS)
+        # Headless Chromium hides scroll bars unless told not to; the layout test checks they are drawn.
+        browser = playwright.chromium.launch(executable_path=str(CHROMIUM), args=CHROMIUM_ARGS, ignore_default_args=["--hide-scrollbars"])
         yield browser
         browser.close()
 
@@ -374,9 +375,19 @@ def test_page_renders_offline_in_a_browser(chromium, served_book, book, docname)
         images = page.evaluate(IMAGES_REPORT)
         SCREENSHOTS.mkdir(parents=True, exist_ok=True)
         page.screenshot(path=str(SCREENSHOTS / f"{docname.replace('/', '-')}.png"), full_page=True)
+        layout = {}
+        for width in (1280, 800, 390):  # the same page, laid out again at a laptop's, a tablet's and a phone's width
+            page.set_viewport_size({"width": width, "height": 900})
+            page.wait_for_timeout(150)
+            layout[width] = page.evaluate(OVERFLOW_REPORT)
+            if width != 1280:
+                page.screenshot(path=str(SCREENSHOTS / f"{docname.replace('/', '-')}-{width}.png"))
     finally:
         context.close()
 
+    for width, found in layout.items():
+        assert not found["cut_equations"], f"at {width} px, display equations cut off with no scroll: {found['cut_equations']}"
+        assert not found["hidden_overflow"], f"at {width} px, content wider than its box with no visible scroll bar: {found['hidden_overflow']}"
     assert not outside, f"requests off 127.0.0.1 (blocked): {outside}"
     assert not failed, f"failed requests (a file missing from the build?): {failed}"
     assert not page_errors, f"page errors: {page_errors}"
@@ -410,6 +421,37 @@ def test_chapter_ends_with_exercises_and_hidden_solutions(path):
     solutions = [c for c in cells if c["cell_type"] == "code" and "hide-cell" in c.get("metadata", {}).get("tags", [])]
     assert 2 <= len(solutions) <= 4, f"{path.name}: {len(solutions)} exercise solutions"
     assert any("## Exercises" in "".join(c["source"]) for c in cells if c["cell_type"] == "markdown")
+
+
+# Issue 15: nothing wider than the column is cut off without a visible scroll bar (book/_js/book.css).
+OVERFLOW_REPORT = """() => {
+  const article = document.querySelector('.bd-article');
+  if (!article) return {cut_equations: [], hidden_overflow: []};
+  const box = article.getBoundingClientRect();
+  const scroller = (el) => {
+    for (let e = el; e && e !== article; e = e.parentElement) {
+      const s = getComputedStyle(e);
+      if ((s.overflowX === 'auto' || s.overflowX === 'scroll') && e.scrollWidth > e.clientWidth + 1) return e;
+    }
+    return null;
+  };
+  const name = (e) => e.tagName.toLowerCase() + (e.className && typeof e.className === 'string' ? '.' + e.className.split(' ')[0] : '');
+  const cut = [];
+  for (const m of article.querySelectorAll('mjx-container[display="true"]')) {
+    const inner = (m.firstElementChild || m).getBoundingClientRect();
+    if (inner.width > 0 && (inner.left < box.left - 1 || inner.right > box.right + 1) && !scroller(m.firstElementChild || m))
+      cut.push((m.getAttribute('aria-label') || m.textContent).slice(0, 60));
+  }
+  const hidden = [];
+  for (const e of article.querySelectorAll('*')) {
+    const s = getComputedStyle(e);
+    if ((s.overflowX === 'auto' || s.overflowX === 'scroll') && e.scrollWidth > e.clientWidth + 4 && e.clientWidth > 0
+        && e.offsetHeight - e.clientHeight <= 0 && e.getBoundingClientRect().height > 0)
+      hidden.push(name(e) + ' ' + e.scrollWidth + '>' + e.clientWidth);
+    if (hidden.length > 5) break;
+  }
+  return {cut_equations: cut, hidden_overflow: hidden};
+}"""
 
 
 # Issue 15: the sidebar buttons open and close the chapter list and the page's contents at every width.
