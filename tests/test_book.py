@@ -374,14 +374,17 @@ def test_page_renders_offline_in_a_browser(chromium, served_book, book, docname)
             players = [{"error": f"moving a player's slider did not change its picture: {exc}"}]
         images = page.evaluate(IMAGES_REPORT)
         SCREENSHOTS.mkdir(parents=True, exist_ok=True)
-        page.screenshot(path=str(SCREENSHOTS / f"{docname.replace('/', '-')}.png"), full_page=True)
         layout = {}
-        for width in (1280, 800, 390):  # the same page, laid out again at a laptop's, a tablet's and a phone's width
+        # The same page laid out again at a laptop's, a tablet's and a phone's width, before the
+        # full-page screenshot (Playwright hides the scroll bars for that one, and after it).
+        for width in (1280, 800, 390):
             page.set_viewport_size({"width": width, "height": 900})
             page.wait_for_timeout(150)
             layout[width] = page.evaluate(OVERFLOW_REPORT)
             if width != 1280:
                 page.screenshot(path=str(SCREENSHOTS / f"{docname.replace('/', '-')}-{width}.png"))
+        page.set_viewport_size({"width": 1280, "height": 900})
+        page.screenshot(path=str(SCREENSHOTS / f"{docname.replace('/', '-')}.png"), full_page=True)
     finally:
         context.close()
 
