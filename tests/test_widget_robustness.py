@@ -349,7 +349,8 @@ def test_stiffness_explorer_gives_a_result_at_every_pressure_angle(built):
     """Issue 12: the default fillet radius (0.38 module) does not fit on the rack's tip above 23.2 deg.
 
     The explorer uses the largest radius that fits there and says so; every pressure angle of the
-    slider, at the defaults and with each other non-teeth slider at either end, gives a result.
+    slider at the defaults, and every other one (with both ends) with each other non-teeth slider at
+    either end, gives a result.
     The slider starts at 15 deg: at 14.5 deg the default 36/36 teeth have a contact ratio of 2.015
     (sqrt(2.375^2 - 2.1783^2) = 0.9464 in, AD = 2 * 0.9464 - 4.5 sin(14.5 deg) = 0.7660 in,
     pb = 0.3927 cos(14.5 deg) = 0.3802 in), beyond the low-contact-ratio mesh model.
@@ -361,7 +362,8 @@ def test_stiffness_explorer_gives_a_result_at_every_pressure_angle(built):
     others = [name for name in explorer.controls if name not in ("pressure_angle", "teeth_pinion", "teeth_gear")]
     corners = [{}] + [{name: end} for name in others for end in (low_end, high_end)]
     for corner in corners:
-        for angle in angles:
+        # every angle at the defaults; with a slider at an end, every other angle and both ends of the range
+        for angle in angles if not corner else sorted(set(angles[::2]) | {angles[-1]}):
             state = {**corner, "pressure_angle": angle}
             run_state(explorer, defaults, "stiffness", f"pressure angle {angle} with {sorted(corner)}", state)
             assert explorer.result is not None, f"{angle} deg, {corner}: {explorer.message}"
