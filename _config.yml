@@ -88,6 +88,7 @@ sphinx:
     html_static_path: ["_vendor", "book/_js"]
     html_js_files:                # on every page
       - sidebar-toggles.js        # the sidebar buttons (see the file)
+      - static-widgets.js         # the explorers' controls inactive in the static book (see the file)
     html_css_files:               # on every page
       - book.css                  # wide equations, tables and code scroll, with a visible bar (see the file)
     mathjax_path: mathjax/tex-mml-chtml.js

@@ -217,6 +217,12 @@ WIDGETS_REPORT = """() => {
     sliders: sliders.length,
     visible_sliders: sliders.filter(s => s.getBoundingClientRect().width > 0).length,
     errors: [...document.querySelectorAll('.widget-subarea')].filter(a => /Error displaying widget/.test(a.textContent)).length,
+    // issue 15: with no kernel, every control of an explorer is inactive and says how to run it live
+    active_controls: [...document.querySelectorAll('.jupyter-widgets-disconnected :is(input, select, button, textarea)')]
+      .filter(e => !e.disabled).map(e => e.outerHTML.slice(0, 80)),
+    explorers: [...document.querySelectorAll('.widget-subarea > .jupyter-widgets-disconnected')].length,
+    explained: [...document.querySelectorAll('.widget-subarea > .jupyter-widgets-disconnected')]
+      .filter(e => /need a running kernel/.test(getComputedStyle(e, '::before').content)).length,
     // slider labels and values pushed out of their output area (a widget wider than the page's column)
     clipped: [...document.querySelectorAll('.widget-slider .widget-label, .widget-slider .widget-readout')].filter(e => {
       const r = e.getBoundingClientRect(), area = e.closest('.widget-subarea').getBoundingClientRect();
@@ -403,6 +409,8 @@ def test_page_renders_offline_in_a_browser(chromium, served_book, book, docname)
         assert widgets["views"] > 0 and widgets["rendered"] == widgets["views"], f"widgets not rendered: {widgets}"
         assert widgets["errors"] == 0, f"widgets show 'Error displaying widget': {widgets}"
         assert widgets["visible_sliders"] > 0, f"no slider shown: {widgets}"
+        assert not widgets["active_controls"], f"explorer controls that look live with no kernel: {widgets['active_controls']}"
+        assert widgets["explorers"] > 0 and widgets["explained"] == widgets["explorers"], f"inactive explorers without the line on how to run them: {widgets}"
         assert not widgets["clipped"], f"slider labels or values cut off, the widget is wider than the page: {widgets['clipped']}"
         assert images["shown"] > 0, "no figure shown in the chapter's cell outputs"
     if builds_players(docname):
