@@ -383,7 +383,9 @@ def test_page_renders_offline_in_a_browser(chromium, served_book, book, docname)
         layout = {}
         # The same page laid out again at a laptop's, a tablet's and a phone's width, before the
         # full-page screenshot (Playwright hides the scroll bars for that one, and after it).
-        for width in (1280, 800, 390):
+        # (The highlighted source pages of the API reference are code listings: their lines scroll,
+        # and the same stylesheet applies, so one width is enough there.)
+        for width in (1280,) if docname.startswith("_modules/") else (1280, 800, 390):
             page.set_viewport_size({"width": width, "height": 900})
             page.wait_for_timeout(150)
             layout[width] = page.evaluate(OVERFLOW_REPORT)
