@@ -383,9 +383,10 @@ def test_page_renders_offline_in_a_browser(chromium, served_book, book, docname)
         layout = {}
         # The same page laid out again at a laptop's, a tablet's and a phone's width, before the
         # full-page screenshot (Playwright hides the scroll bars for that one, and after it).
-        # (The highlighted source pages of the API reference are code listings: their lines scroll,
-        # and the same stylesheet applies, so one width is enough there.)
-        for width in (1280,) if docname.startswith("_modules/") else (1280, 800, 390):
+        # (The API reference, its page and its highlighted source listings, is laid out at one width:
+        # the same stylesheet applies, and MathJax relaying out its 0.9 MB page at each width would
+        # cost more than the rest of the book's pages together.)
+        for width in (1280,) if docname.startswith("_modules/") or docname == "book/api" else (1280, 800, 390):
             page.set_viewport_size({"width": width, "height": 900})
             page.wait_for_timeout(150)
             layout[width] = page.evaluate(OVERFLOW_REPORT)
