@@ -393,7 +393,8 @@ def test_page_renders_offline_in_a_browser(chromium, served_book, book, docname)
             if width != 1280:
                 page.screenshot(path=str(SCREENSHOTS / f"{docname.replace('/', '-')}-{width}.png"))
         page.set_viewport_size({"width": 1280, "height": 900})
-        page.screenshot(path=str(SCREENSHOTS / f"{docname.replace('/', '-')}.png"), full_page=True)
+        # the whole page, except for the long source listings (their top is enough to see them render)
+        page.screenshot(path=str(SCREENSHOTS / f"{docname.replace('/', '-')}.png"), full_page=not docname.startswith("_modules/"))
     finally:
         context.close()
 
