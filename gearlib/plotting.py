@@ -1054,7 +1054,8 @@ def figure_flow_chart() -> Figure:
         ax.text(0, y, text, ha="center", va="center", fontsize=9)
         if k < len(steps) - 1:
             ax.annotate("", xy=(0, y - 0.75), xytext=(0, y - 0.4), arrowprops=dict(arrowstyle="-|>", color="k"))
-    ax.annotate("", xy=(2.6, -6 * 1.15), xytext=(2.6, -5 * 1.15), arrowprops=dict(arrowstyle="-|>", color="C3", connectionstyle="arc3,rad=-0.5"))
+    # the loop goes back up: from the periodicity test to the next period map
+    ax.annotate("", xy=(2.4, -5 * 1.15), xytext=(2.4, -6 * 1.15), arrowprops=dict(arrowstyle="-|>", color="C3", connectionstyle="arc3,rad=0.6"))
     ax.text(2.75, -5.6 * 1.15, "not yet periodic:\nnext iterate", fontsize=8, color="C3", va="center")
     ax.set_xlim(-2.6, 4.0)
     ax.set_ylim(-len(steps) * 1.15 + 0.5, 0.6)

@@ -358,3 +358,17 @@ def test_bad_solver_arguments(system):
             raises_quickly(lambda: dataclasses.replace(system, **{name: value}), f"{name} must be finite and > 0")
     raises_quickly(lambda: dataclasses.replace(system, friction=(np.full(121, np.nan), np.zeros(121))), "friction factors must be finite")
     raises_quickly(lambda: reference_response(system, 1000.0, periods=0), "periods must be a whole number >= 1")
+
+
+def test_flow_chart_loop_goes_back_up():
+    """Figure III.2: "not yet periodic" returns from the periodicity test to the period map above it (issue 15)."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    from gearlib.plotting import figure_flow_chart
+
+    figure = figure_flow_chart()
+    loops = [a for a in figure.axes[0].texts if getattr(a, "arrow_patch", None) is not None and a.arrow_patch.get_edgecolor()[0] > 0.5]
+    assert len(loops) == 1
+    (head_x, head_y), (tail_x, tail_y) = loops[0].xy, loops[0].xyann
+    assert head_y > tail_y  # the arrow head is above its tail
