@@ -175,6 +175,15 @@ class MeshCycle:
         return self.path_position / self.pair.pinion.base_radius
 
     @property
+    def normalized_path_deformation(self) -> dict:
+        """One pair's deformation per unit load along its path A to D, by component and in ``"total"``,
+        normalized by ``E F`` (pinion's modulus, the narrower face) as in Figures II.10-II.12:
+        ``q E F / W``. [-]"""
+        norm = self.pair.pinion.youngs_modulus * min(self.pair.pinion.face_width, self.pair.gear.face_width)
+        components = {name: value * norm for name, value in self.path_components.items()}
+        return components | {"total": sum(components.values())}
+
+    @property
     def loaded(self) -> np.ndarray:
         """Which pairs carry load, shape (2, n)."""
         return self.load > 0

@@ -639,15 +639,15 @@ def draw_normalized_deformation(ax, cycle, stacked: bool = True):
         Stack the components (area plot); else plot each and the total.
     """
     pair = cycle.pair
-    norm = pair.pinion.youngs_modulus * min(pair.pinion.face_width, pair.gear.face_width)
     roll = np.degrees(cycle.path_roll_angle)
-    comps = {k: v * norm for k, v in cycle.path_components.items()}
+    comps = cycle.normalized_path_deformation
+    total = comps.pop("total")
     if stacked:
         ax.stackplot(roll, *comps.values(), labels=list(comps), colors=[COMPONENT_COLORS[k] for k in comps], alpha=0.85)
     else:
         for k, v in comps.items():
             ax.plot(roll, v, color=COMPONENT_COLORS[k], label=k)
-    ax.plot(roll, sum(comps.values()), color="k", lw=1.5, label="total (pair)")
+    ax.plot(roll, total, color="k", lw=1.5, label="total (pair)")
     rb1 = pair.pinion.base_radius
     for key, value in pair.line_of_action_points.items():
         ax.axvline(np.degrees(value / rb1), color="0.5", lw=0.6, ls="--")
