@@ -1172,9 +1172,8 @@ def _sweep_summary(case: Case) -> list[str]:
     runs = result.items() if isinstance(result, dict) else [(None, result)]
     for value, sweep in runs:
         label = "" if value is None else f"{spec['parameter']} = {value:.4g} (SI): "
-        branch = sweep.branch
         def on(peak):
-            name = branch[int(np.flatnonzero(sweep.speed_rpm == peak.speed_rpm)[0])]
+            name = sweep.branch_of(peak)
             return "" if sweep.direction != "both" or name == "both" else f" ({'upper' if name == 'down' else 'lower'} branch, swept {name})"
         peaks = ", ".join(f"{p.kind} peak {p.dynamic_factor:.3f} at {p.speed_rpm:.0f} rpm{on(p)}" for p in sweep.peaks) or "no resonance peak"
         worst = int(np.argmax(sweep.dynamic_factor))

@@ -56,10 +56,8 @@ class Verdict:
 
 
 def up_peak(sweep: SweepResult) -> tuple[float, float]:
-    """Speed [rpm] and dynamic factor [-] of the highest point of the branch swept up."""
-    branch = sweep.up if sweep.up is not None else sweep
-    k = int(np.argmax(branch.dynamic_factor))
-    return float(branch.speed_rpm[k]), float(branch.dynamic_factor[k])
+    """Speed [rpm] and dynamic factor [-] of the highest point of the branch swept up (:attr:`SweepResult.up_peak`)."""
+    return sweep.up_peak
 
 
 def envelope_peak(sweep: SweepResult) -> tuple[float, float]:

@@ -1188,11 +1188,9 @@ def figure_dynamic_factor(sweep, critical_speeds=None, label: str = "gearlib", c
         (name, other, speeds, (f"C{2 * k + 2}", f"C{2 * k + 3}"), "-.", -1) for k, (name, (other, speeds)) in enumerate((compare or {}).items())]
     for k, (name, result, speeds, (color, down_color), style, side) in enumerate(series):
         draw_branches(ax, result, color=color, label=name, lw=2 if k == 0 else 1.4, separation=k == 0, down_color=down_color, ls=style)
-        branch = result.branch
         for peak in result.peaks:
             if peak.kind in ("main", "parametric"):
-                on = branch[int(np.flatnonzero(result.speed_rpm == peak.speed_rpm)[0])]
-                where = {"down": ", swept down", "up": ", swept up"}.get(on, "") if result.direction == "both" else ""
+                where = {"down": ", swept down", "up": ", swept up"}.get(result.branch_of(peak), "") if result.direction == "both" else ""
                 ax.annotate(
                     f"{peak.kind} resonance{where}\n{peak.speed_rpm:.0f} rpm, DF {peak.dynamic_factor:.2f}",
                     (peak.speed_rpm, peak.dynamic_factor), xytext=(12 * side, 8), textcoords="offset points", fontsize=8,

@@ -161,6 +161,18 @@ class SweepResult:
         one = periodic_up & periodic_down & ~self.coexistence
         return np.where(one, "both", np.where(_takes_down(self.up, self.down), "down", "up"))
 
+    def branch_of(self, peak: Peak) -> str:
+        """:attr:`branch` at the speed of ``peak`` (one of :attr:`peaks`)."""
+        return str(self.branch[int(np.flatnonzero(self.speed_rpm == peak.speed_rpm)[0])])
+
+    @property
+    def up_peak(self) -> tuple[float, float]:
+        """Speed [rpm] and dynamic factor [-] of the highest point of the branch swept up
+        (of this sweep itself if it was not swept both ways)."""
+        upward = self.up if self.up is not None else self
+        k = int(np.argmax(upward.dynamic_factor))
+        return float(upward.speed_rpm[k]), float(upward.dynamic_factor[k])
+
     @property
     def coexistence(self) -> np.ndarray:
         """Speeds where two different periodic solutions coexist: both branches converged and
@@ -261,11 +273,8 @@ class SweepResult:
         ``coexistence_bands_rpm`` where they differ.  Each peak says which
         branch it lies on.
         """
-        branch = self.branch
         def listed(values):
             return None if values is None else np.asarray(values).tolist()
-        def on(peak):
-            return str(branch[int(np.flatnonzero(self.speed_rpm == peak.speed_rpm)[0])])
         return {
             "speed_rpm": self.speed_rpm.tolist(),
             "direction": self.direction,
@@ -279,7 +288,7 @@ class SweepResult:
             "coexistence_bands_rpm": [list(band) for band in self.bands],
             "jumps": [{"speed_rpm": j.speed_rpm, "bracket_rpm": list(j.bracket_rpm), "direction": j.direction,
                        "dynamic_factor_before": j.dynamic_factor_before, "dynamic_factor_after": j.dynamic_factor_after} for j in self.jumps],
-            "peaks": [{"speed_rpm": p.speed_rpm, "dynamic_factor": p.dynamic_factor, "kind": p.kind, "branch": on(p)} for p in self.peaks],
+            "peaks": [{"speed_rpm": p.speed_rpm, "dynamic_factor": p.dynamic_factor, "kind": p.kind, "branch": self.branch_of(p)} for p in self.peaks],
         }
 
 
@@ -820,8 +829,7 @@ def compare_systems(cases: dict, speeds_rpm, *, progress: bool = False) -> tuple
         peaks = {p.kind: p for p in reversed(sweep.peaks)}  # the highest of each kind
         main, parametric = peaks.get("main"), peaks.get("parametric")
         sweeps[label] = sweep
-        upward = sweep.up if sweep.up is not None else sweep
-        k = int(np.argmax(upward.dynamic_factor))
+        up_speed, up_factor = sweep.up_peak
         band = max(sweep.bands, key=lambda b: b[1] - b[0], default=(np.nan, np.nan))
         jumps = {j.direction: j.speed_rpm for j in sweep.jumps if band[0] - 1e-9 <= j.bracket_rpm[0] <= band[1] + 1e-9}
         rows[label] = {
@@ -833,8 +841,8 @@ def compare_systems(cases: dict, speeds_rpm, *, progress: bool = False) -> tuple
             "main_dynamic_factor": main.dynamic_factor if main else np.nan,
             "parametric_resonance_rpm": parametric.speed_rpm if parametric else np.nan,
             "parametric_dynamic_factor": parametric.dynamic_factor if parametric else np.nan,
-            "up_resonance_rpm": float(upward.speed_rpm[k]),
-            "up_dynamic_factor": float(upward.dynamic_factor[k]),
+            "up_resonance_rpm": up_speed,
+            "up_dynamic_factor": up_factor,
             "band_low_rpm": band[0],
             "band_high_rpm": band[1],
             "jump_up_rpm": jumps.get("up", np.nan),

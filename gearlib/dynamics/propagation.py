@@ -233,7 +233,7 @@ def _linear_solutions(system, speeds: np.ndarray, substeps=None) -> list:
     if basis is None:
         return results
     counts = np.zeros(speeds.size, dtype=int)  # 0: left to steady_state (it raises or solves as before)
-    fastest_rate = float(np.abs(basis.eigenvalues).max())
+    fastest_rate = basis.fastest_rate
     for i, rpm in enumerate(speeds):
         period = 60.0 / (system.pinion_teeth * rpm) if rpm > 0 else math.inf
         if not dynamics.MIN_PERIOD_PHASE <= fastest_rate * period <= dynamics.MAX_PERIOD_PHASE:
