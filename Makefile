@@ -1,7 +1,7 @@
 # gearlib: the README's commands.
 #
 #   make book   set up, vendor the JavaScript, build the book, print the path of index.html
-#   make test   set up, vendor, make sure chromium is there, run the whole pytest suite
+#   make test   set up, vendor, make sure chromium is there, run the whole pytest suite on every core
 #   make lab    set up, open JupyterLab on notebooks/
 #   make clean  remove _build/ and _vendor/ (make distclean also removes .venv/)
 #
@@ -83,7 +83,7 @@ book: $(SETUP_STAMP) $(VENDOR_STAMP)
 	@echo "The book: $(CURDIR)/_build/html/index.html"
 
 test: $(SETUP_STAMP) $(VENDOR_STAMP) chromium
-	$(BIN)/python -m pytest
+	$(BIN)/python -m pytest -n auto
 
 # JupyterLab refuses to run as root (containers) without --allow-root.
 lab: $(SETUP_STAMP)

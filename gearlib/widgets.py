@@ -230,6 +230,36 @@ _COMPUTE_LOCK = threading.RLock()
 LIVE_PNG_COMPRESSION = 1
 """zlib level of the explorers' live PNGs (0-9; the static players keep matplotlib's default). [-]"""
 
+LIVE_RC = {"axes.titley": 1.0}
+"""matplotlib settings while an explorer draws: titles at the top of their panel, not placed above the tick labels."""
+
+
+def _clear_keeping_ticks(ax) -> None:
+    """``ax.clear()``, but the axes keep their tick objects for the next drawing.
+
+    ``Axes.clear`` resets the scale, locators, formatters, limits, title and
+    artists, and also throws away every tick (two tick lines, a grid line and
+    two labels each) and builds one anew, and the next draw builds the rest:
+    together a quarter of an explorer's redraw.  Here the axes' own
+    ``Axis.reset_ticks`` is skipped during the clear, which then gives the
+    kept ticks the new clip patch; the draw sets their positions and labels
+    afresh.  An explorer draws its panels with the same code each time, so
+    the tick styles it sets (``tick_params``, ``grid``) are set again on the
+    kept ticks; a test checks that the image equals a new explorer's.
+    """
+    axes = (ax.xaxis, ax.yaxis)
+    for axis in axes:
+        axis.reset_ticks = _keep_ticks
+    try:
+        ax.clear()
+    finally:
+        for axis in axes:
+            del axis.reset_ticks
+
+
+def _keep_ticks() -> None:
+    """Stands in for ``Axis.reset_ticks`` during :func:`_clear_keeping_ticks`."""
+
 
 class Explorer:
     """Base of the chapter explorers: controls, a readout, and one figure.
@@ -433,19 +463,26 @@ class Explorer:
             return None, str(exc)
 
     def _show(self, result, message: str) -> None:
-        """Draw ``result``, or ``message`` when there is none, and update the readout."""
-        for ax in self.axes.values():
-            ax.clear()
-        self.result, self.message = result, message
-        if result is None:
-            self.readout.value = f"<p style='color:#b00020'><b>No valid gear pair:</b> {html.escape(self.message)}</p>"
+        """Draw ``result``, or ``message`` when there is none, and update the readout.
+
+        The panels are cleared with :func:`_clear_keeping_ticks`, and titles
+        are drawn at a fixed height (``axes.titley``): matplotlib's automatic
+        title placement measures every tick label of the panel at each draw.
+        Both keep the drawing as it was and save about a third of a redraw.
+        """
+        with plt.rc_context(LIVE_RC):
             for ax in self.axes.values():
-                ax.text(0.5, 0.5, "no valid gear pair:\n" + _wrap(self.message), ha="center", va="center", transform=ax.transAxes, color="#b00020", fontsize=9)
-                ax.set_axis_off()
-        else:
-            for ax in self.axes.values():
-                ax.set_axis_on()
-            self.readout.value = self.draw(result)
+                _clear_keeping_ticks(ax)
+            self.result, self.message = result, message
+            if result is None:
+                self.readout.value = f"<p style='color:#b00020'><b>No valid gear pair:</b> {html.escape(self.message)}</p>"
+                for ax in self.axes.values():
+                    ax.text(0.5, 0.5, "no valid gear pair:\n" + _wrap(self.message), ha="center", va="center", transform=ax.transAxes, color="#b00020", fontsize=9)
+                    ax.set_axis_off()
+            else:
+                for ax in self.axes.values():
+                    ax.set_axis_on()
+                self.readout.value = self.draw(result)
         self.redraws += 1
         if self._show_output:
             self._publish()

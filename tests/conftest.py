@@ -7,8 +7,18 @@ notebook of the toc (``execute_notebooks: force``), so tests that need
 executed notebooks read the built book instead of executing them again.
 ``GEARLIB_REUSE_BOOK=1`` reuses the last successful build instead (for work
 on the book's tests only: it does not check today's sources).
+
+``make test`` runs the suite on every core (pytest-xdist, ``-n auto``).  The
+workers then share one build: the first that needs the book builds it under a
+file lock, the others wait for it and read its record (``_build/build.json``).
+The build is most of the run, so the tests are ordered to start it first:
+one test that needs the book leads the collection, the tests that need no book
+follow (the other workers run them meanwhile), and the rest of the book's
+tests come last.
 """
 
+import fcntl
+import json
 import os
 import shutil
 import subprocess
@@ -85,8 +95,11 @@ def _jupyter_book_command():
 
 
 @pytest.fixture(scope="session")
-def book():
-    """Build the book from scratch, once per test run; fail with the full log if the build fails."""
+def book(request):
+    """Build the book from scratch, once per test run; fail with the full log if the build fails.
+
+    Under pytest-xdist the workers of one run share the build (see the module's docstring).
+    """
     missing = [path for path in VENDORED if not (ROOT / path).is_file()]
     if missing:
         pytest.fail(f"vendored JavaScript is missing: {missing}. Run `make vendor` (or `make test`).", pytrace=False)
@@ -97,32 +110,107 @@ def book():
             pytest.fail("GEARLIB_REUSE_BOOK=1, but there is no complete earlier build in _build/", pytrace=False)
         return Book(html=HTML, output=log.read_text(encoding="utf-8"), seconds=0.0)
 
+    run = getattr(request.config, "workerinput", {}).get("testrunuid")  # None outside pytest-xdist
+    with open(BUILD_LOCK, "w") as lock:
+        fcntl.flock(lock, fcntl.LOCK_EX)  # released when the file closes
+        record = _build_record()
+        if run is None or record.get("run") != run:
+            record = _build(run)
+    if record["failure"]:
+        pytest.fail(record["failure"], pytrace=False)
+    return Book(html=HTML, output=record["output"], seconds=record["seconds"])
+
+
+BUILD_LOCK = ROOT / ".book-build.lock"  # outside _build/, which each build removes
+BUILD_RECORD = BUILD / "build.json"  # this run's build: {"run", "seconds", "output", "failure"}
+
+
+def _build_record() -> dict:
+    try:
+        return json.loads(BUILD_RECORD.read_text(encoding="utf-8"))
+    except (OSError, ValueError):
+        return {}
+
+
+def _build(run) -> dict:
+    """Build the book from scratch and record the outcome for the other workers of run ``run``."""
     shutil.rmtree(BUILD, ignore_errors=True)  # a fresh build: every notebook runs against today's gearlib
     command = _jupyter_book_command()
     started = time.monotonic()
     result = subprocess.run(command, cwd=ROOT, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
     seconds = time.monotonic() - started
-
+    failure = ""
     if result.returncode != 0:
         logs = [
             f"----- {log.relative_to(ROOT)} -----\n{log.read_text(encoding='utf-8', errors='replace')}"
             for log in sorted((HTML / "reports").rglob("*.err.log"))
         ]
-        pytest.fail(
+        failure = (
             f"`{' '.join(command)}` failed (exit status {result.returncode}) after {seconds:.0f} s.\n"
-            f"----- build output -----\n{result.stdout}\n" + "\n".join(logs or ["(no notebook error logs)"]),
-            pytrace=False,
+            f"----- build output -----\n{result.stdout}\n" + "\n".join(logs or ["(no notebook error logs)"])
         )
-    log.write_text(result.stdout, encoding="utf-8")  # only a successful build is kept for GEARLIB_REUSE_BOOK
+    else:
+        (BUILD / "build.log").write_text(result.stdout, encoding="utf-8")  # only a good build is kept for GEARLIB_REUSE_BOOK
+    record = {"run": run, "seconds": seconds, "output": result.stdout, "failure": failure}
+    BUILD.mkdir(exist_ok=True)
+    BUILD_RECORD.write_text(json.dumps(record), encoding="utf-8")
     _BUILDS.append((seconds, result.stdout))
-    return Book(html=HTML, output=result.stdout, seconds=seconds)
+    return record
+
+
+QUIET_GATE = ROOT / ".pytest-quiet-gate.lock"
+QUIET_RUN = ROOT / ".pytest-quiet-run.lock"
+
+
+def pytest_configure(config):
+    config.addinivalue_line("markers", "quiet: a timing test that runs while no other test runs, on any pytest-xdist worker")
+
+
+@pytest.hookimpl(hookwrapper=True)
+def pytest_runtest_protocol(item, nextitem):
+    """Run a ``quiet`` test alone: no test of another pytest-xdist worker runs meanwhile.
+
+    Every test holds a shared lock while it runs (setup, call and teardown:
+    the book build included); a quiet test takes it exclusively.  A gate lock
+    in front keeps new tests from starting while a quiet test waits, so that
+    the quiet test is not starved.  Outside pytest-xdist there is no one to
+    wait for, and the locks are free at once.
+    """
+    quiet = item.get_closest_marker("quiet") is not None
+    with open(QUIET_GATE, "w") as gate, open(QUIET_RUN, "w") as running:
+        fcntl.flock(gate, fcntl.LOCK_EX)
+        fcntl.flock(running, fcntl.LOCK_EX if quiet else fcntl.LOCK_SH)
+        if not quiet:
+            fcntl.flock(gate, fcntl.LOCK_UN)
+        yield  # both files close, and so unlock, afterwards
+
+
+def pytest_collection_modifyitems(config, items):
+    """Start the book build first: one test that needs the book, then those that need none, then the book's.
+
+    Under pytest-xdist the first worker takes the leading test and builds the
+    book while the others run the tests that need none; in one process the
+    order only changes when the build happens.
+    """
+    needs_book = [item for item in items if "book" in getattr(item, "fixturenames", ())]
+    if not needs_book:
+        return
+    others = [item for item in items if "book" not in getattr(item, "fixturenames", ())]
+    items[:] = needs_book[:1] + others + needs_book[1:]
 
 
 _BUILDS = []  # (seconds, output) of each build, for the summary
+_SESSION_STARTED = [float("inf")]  # time.time() at the session's start
 
 
+@pytest.hookimpl(tryfirst=True)
 def pytest_sessionstart(session):
-    """Compile the period map first (or load it from numba's cache), so that no timed test pays for it."""
+    """Compile the period map first (or load it from numba's cache), so that no timed test pays for it.
+
+    First of the session-start hooks: under pytest-xdist the main process
+    compiles it before it starts the workers, which then load the cache.
+    """
+    _SESSION_STARTED[0] = time.time()
     from gearlib.dynamics.kernel import warm_up
 
     warm_up()
@@ -130,7 +218,11 @@ def pytest_sessionstart(session):
 
 def pytest_terminal_summary(terminalreporter):
     """Say how long the book build took: it is most of `make test`'s time."""
-    for seconds, output in _BUILDS:
+    builds = list(_BUILDS)
+    if not builds and BUILD_RECORD.is_file() and BUILD_RECORD.stat().st_mtime >= _SESSION_STARTED[0]:
+        record = _build_record()  # under pytest-xdist a worker built it
+        builds = [(record["seconds"], record["output"])] if record else []
+    for seconds, output in builds:
         terminalreporter.write_line(f"book build (executes every notebook once): {seconds:.0f} s")
         for line in output.splitlines():
             if "Executed notebook in" in line:  # myst-nb's "<path>: Executed notebook in N seconds"

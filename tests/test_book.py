@@ -381,20 +381,22 @@ def test_page_renders_offline_in_a_browser(chromium, served_book, book, docname)
         images = page.evaluate(IMAGES_REPORT)
         SCREENSHOTS.mkdir(parents=True, exist_ok=True)
         layout = {}
+        long_page = docname.startswith("_modules/") or docname == "book/api"
         # The same page laid out again at a laptop's, a tablet's and a phone's width, before the
         # full-page screenshot (Playwright hides the scroll bars for that one, and after it).
         # (The API reference, its page and its highlighted source listings, is laid out at one width:
         # the same stylesheet applies, and MathJax relaying out its 0.9 MB page at each width would
         # cost more than the rest of the book's pages together.)
-        for width in (1280,) if docname.startswith("_modules/") or docname == "book/api" else (1280, 800, 390):
+        for width in (1280,) if long_page else (1280, 800, 390):
             page.set_viewport_size({"width": width, "height": 900})
             page.wait_for_timeout(150)
             layout[width] = page.evaluate(OVERFLOW_REPORT)
             if width != 1280:
                 page.screenshot(path=str(SCREENSHOTS / f"{docname.replace('/', '-')}-{width}.png"))
         page.set_viewport_size({"width": 1280, "height": 900})
-        # the whole page, except for the long source listings (their top is enough to see them render)
-        page.screenshot(path=str(SCREENSHOTS / f"{docname.replace('/', '-')}.png"), full_page=not docname.startswith("_modules/"))
+        # the whole page, except for the API reference and its long source listings (their top is
+        # enough to see them render; a full-page one of the API page took 25-45 s)
+        page.screenshot(path=str(SCREENSHOTS / f"{docname.replace('/', '-')}.png"), full_page=not long_page)
     finally:
         context.close()
 

@@ -180,6 +180,7 @@ def test_extreme_systems_raise_quickly_through_sweeps(system, case):
     assert time.perf_counter() - start < 15.0
 
 
+@pytest.mark.quiet  # its "idle" time must be idle: no test of another worker runs meanwhile
 def test_sweep_stays_fast_while_two_busy_processes_hold_the_cores(system):
     # Issue 13: with a multithreaded BLAS a sweep of 7x7 numerics ran 20-40x slower while two other
     # processes were busy; gearlib holds BLAS to one thread around its own calls (threadpoolctl).

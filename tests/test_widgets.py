@@ -377,8 +377,9 @@ def widgets_module():
 
 def test_a_fast_explorer_shows_busy_only_after_a_slow_redraw(explorer):
     seen = readout_and_status_states(explorer)
+    explorer.last_seconds = 0.0  # as if the last redraw had been quick (this one's time depends on the machine's load)
     explorer.controls["speed"].value = 1200.0
-    assert seen["status"] == [] and explorer.last_seconds < widgets_module().BUSY_SECONDS
+    assert seen["status"] == []
     explorer.last_seconds = 1.0  # as if the last redraw had taken a second
     explorer.controls["speed"].value = 1000.0
     assert seen["status"][0].startswith(widgets_module().BUSY_STATUS) and seen["status"][-1] == ""
@@ -498,3 +499,43 @@ def test_geometry_and_stiffness_redraw_well_within_a_second(explorer, stiffness)
             e.render_png()  # what the explorer sends to the browser
             times.append(time.perf_counter() - start)
     assert float(np.median(times)) < 1.0, times
+
+
+def _image(explorer):
+    import io
+
+    import matplotlib.image as mpimg
+
+    return mpimg.imread(io.BytesIO(explorer.render_png()))
+
+
+@pytest.mark.parametrize("builder", ["geometry", "stiffness", "lubrication", "dynamics"])
+def test_a_redrawn_figure_equals_a_new_explorers(builder):
+    """The panels keep their ticks between redraws (widgets._clear_keeping_ticks, issue 13);
+    after the sliders went to their ends and a combination that cannot be made, the image is
+    pixel for pixel that of a new explorer built with the same values."""
+    from gearlib import widgets
+
+    build = getattr(widgets, f"{builder}_explorer")
+    moved = build()
+    sliders = {k: c for k, c in moved.controls.items() if hasattr(c, "max") and isinstance(c.value, (int, float))}
+    start = moved.values()
+    messages = []
+    for name, slider in sliders.items():
+        for value in (slider.max, slider.min):
+            slider.value = value
+            moved.render_png()
+            messages.append(moved.message)
+    if builder == "geometry":
+        assert any(messages), "some extreme should be a pair that cannot be made (the message panels)"
+    with moved.hold_updates():
+        for name, value in start.items():
+            moved.controls[name].value = value
+    name, slider = next(iter(sliders.items()))
+    slider.value = (slider.value + slider.max) / 2 if isinstance(slider.value, float) else slider.value + 1
+    fresh = build()
+    with fresh.hold_updates():
+        for key, value in moved.values().items():
+            fresh.controls[key].value = value
+    assert not moved.message
+    np.testing.assert_array_equal(_image(moved), _image(fresh))
