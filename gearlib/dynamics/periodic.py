@@ -276,15 +276,25 @@ def _shoot(system, props, m, scale, tolerance, max_iterations, initial_state, se
                 return z, iteration, size < _accepted_residual(tolerance)
         step = _solve_or_least_squares(jac[:6, :6] - np.eye(6), -r)
         factor = 1.0
-        for _ in range(8):
+        for _ in range(LINE_SEARCH_HALVINGS):
             trial = z.copy()
             trial[:6] += factor * step
             r_t, jac_t, size_t = residual_of(trial)
             if size_t < size:
                 break
             factor *= 0.5
+        else:
+            # Not even 1/128 of the Newton step lowers the residual: the orbit this start followed has
+            # ended (a fold of its branch, where a sweep jumps) or lies at the rounding floor.  Stopping
+            # here, not after STAGNATION_ITERATIONS more such searches of 8 periods each, halves what a
+            # sweep spends at its jumps; the caller then retries in smaller steps or from elsewhere.
+            return z, iteration, size < _accepted_residual(tolerance)
         z, r, jac, size = trial, r_t, jac_t, size_t
     return z, max_iterations, size < tolerance
+
+
+LINE_SEARCH_HALVINGS = 8
+"""Trial steps of Newton's backtracking line search on the period map: the full step, then halved. [-]"""
 
 
 def _accepted_residual(tolerance: float) -> float:
