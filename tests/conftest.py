@@ -186,17 +186,19 @@ def pytest_runtest_protocol(item, nextitem):
 
 
 def pytest_collection_modifyitems(config, items):
-    """Start the book build first: one test that needs the book, then those that need none, then the book's.
+    """Start the book build first: one test that needs the book, then those that need none, then the
+    book's, then the quiet ones.
 
     Under pytest-xdist the first worker takes the leading test and builds the
-    book while the others run the tests that need none; in one process the
-    order only changes when the build happens.
+    book while the others run the tests that need none.  A quiet test waits
+    until no other test runs, so it comes last: in the middle it would wait for
+    the whole build.  In one process the order only changes when things happen.
     """
-    needs_book = [item for item in items if "book" in getattr(item, "fixturenames", ())]
-    if not needs_book:
-        return
-    others = [item for item in items if "book" not in getattr(item, "fixturenames", ())]
-    items[:] = needs_book[:1] + others + needs_book[1:]
+    quiet = [item for item in items if item.get_closest_marker("quiet") is not None]
+    rest = [item for item in items if item.get_closest_marker("quiet") is None]
+    needs_book = [item for item in rest if "book" in getattr(item, "fixturenames", ())]
+    others = [item for item in rest if "book" not in getattr(item, "fixturenames", ())]
+    items[:] = needs_book[:1] + others + needs_book[1:] + quiet
 
 
 _BUILDS = []  # (seconds, output) of each build, for the summary
