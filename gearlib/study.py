@@ -404,9 +404,12 @@ def speed_sweep(system: GearSystem, speeds_rpm, *, direction: str = "both", prog
 
         bar = tqdm(total=speeds.size * (2 if direction == "both" else 1), desc=label or "speed sweep", unit="speed", leave=False)
     branches = {}
+    first = None  # the first branch's (responses by speed index, continued flags by speed index)
     try:
         for name in ("up", "down") if direction == "both" else (direction,):
-            responses, complete = _branch(system, speeds, orders[name], linear, solver_options, label, bar)
+            responses, continued, complete = _branch(system, speeds, orders[name], linear, solver_options, label, bar, first)
+            if complete and first is None:
+                first = _FirstBranch.of(orders[name], responses, continued)
             if not complete:
                 if not branches and not responses:
                     raise KeyboardInterrupt("sweep interrupted before the first speed finished")
@@ -423,36 +426,87 @@ def speed_sweep(system: GearSystem, speeds_rpm, *, direction: str = "both", prog
     return _envelope(branches["up"], branches["down"], label)
 
 
-def _branch(system, speeds, order, linear, solver_options, label, bar) -> tuple[list, bool]:
-    """One direction's responses, in the order ``order`` solves them, and whether it finished."""
-    responses = []
+def _branch(system, speeds, order, linear, solver_options, label, bar, first=None) -> tuple[list, list, bool]:
+    """One direction's responses in the order ``order`` solves them, whether each was continued, and whether it finished.
+
+    ``continued[k]`` is True where ``responses[k]`` was reached by continuing
+    ``responses[k - 1]`` (in one step or in smaller ones, or by the linear
+    solve where both stay in contact), False where the branch jumped (a
+    restart from the static state or a longer settling) and at the first speed.
+
+    With ``first`` (a :class:`_FirstBranch`: the other direction, solved
+    before), a speed is taken from the first branch where this one provably
+    follows it: the previous speed's orbit is the first branch's orbit there,
+    and the first branch reached that orbit by continuing from this speed's
+    separating orbit (the same smooth piece of branch, which continuing back
+    follows too).  Outside the bands of coexisting solutions that is half of
+    the second branch's separating speeds.
+    """
+    responses, continued = [], []
     try:
         with warnings.catch_warnings(), _one_blas_thread():
             warnings.simplefilter("ignore", ConvergenceWarning)  # reported in the result instead
-            for i in order:
+            for k, i in enumerate(order):
                 rpm = speeds[i]
+                if first is not None and k > 0 and first.followed_back(order[k - 1], i, responses[-1]):
+                    responses.append(first.responses[i])
+                    continued.append(True)
+                    if bar is not None:
+                        bar.update()
+                    continue
                 start = _predicted_start(responses, rpm)
                 if start is None and linear[i] is None and responses:
                     start = responses[-1].initial_state  # the teeth begin to separate here: continue from the last orbit
+                stepped = True
                 try:
                     if start is None and linear[i] is not None:
                         response = linear[i]
                     else:
                         response = steady_state(system, rpm, initial_state=start, **solver_options)
                         if not response.periodic and start is not None:
-                            stepped = _in_smaller_steps(system, responses[-1], rpm, solver_options)
-                            response = stepped or _retried(system, rpm, start, linear[i], response, solver_options,
+                            smaller = _in_smaller_steps(system, responses[-1], rpm, solver_options)
+                            stepped = smaller is not None
+                            response = smaller or _retried(system, rpm, start, linear[i], response, solver_options,
                                                            settle_again=not responses[-1].separated)
                 except ValueError as exc:
                     if not label or type(exc) is not ValueError:  # keep subclasses (CaseError) as they are
                         raise
                     raise ValueError(f"{label}: {exc}") from exc
+                continued.append(bool(responses) and stepped and (start is not None or not responses[-1].separated))
                 responses.append(response)
                 if bar is not None:
                     bar.update()
     except KeyboardInterrupt:
-        return responses, False
-    return responses, True
+        return responses, continued, False
+    return responses, continued, True
+
+
+@dataclass(frozen=True)
+class _FirstBranch:
+    """The branch a two-way sweep solved first, by speed index, for the second to follow where it may."""
+
+    responses: list  # DynamicResponse by speed index
+    continued: list  # bool by speed index: reached by continuing from the previous speed of its order
+
+    @classmethod
+    def of(cls, order, responses, continued) -> "_FirstBranch":
+        by_index, flags = [None] * len(order), [False] * len(order)
+        for i, response, flag in zip(order, responses, continued):
+            by_index[i], flags[i] = response, flag
+        return cls(by_index, flags)
+
+    def followed_back(self, previous: int, index: int, last) -> bool:
+        """Whether continuing ``last`` (the second branch's orbit at speed ``previous``) to speed ``index``
+        reaches the first branch's orbit there.
+
+        True where ``last`` is the first branch's orbit at ``previous``
+        (to 1e-9), which the first branch reached by continuing from its
+        separating, periodic orbit at ``index``.
+        """
+        mine, theirs = self.responses[previous], self.responses[index]
+        if not (self.continued[previous] and theirs.separated and theirs.periodic and mine.separated):
+            return False
+        return last is mine or bool(np.allclose(last.initial_state, mine.initial_state, rtol=1e-9, atol=0.0))
 
 
 @dataclass(frozen=True)
@@ -530,7 +584,7 @@ def solutions_at(system: GearSystem, speed_rpm: float, **solver_options) -> Solu
         speeds = np.linspace(factor * speed_rpm, speed_rpm, SOLUTION_SEARCH_POINTS)
         order = np.argsort(speeds) if name == "up" else np.argsort(speeds)[::-1]
         linear = linear_steady_states(system, speeds, substeps=solver_options.get("substeps"))
-        responses, _ = _branch(system, speeds, order, linear, solver_options, "", None)
+        responses, _, _ = _branch(system, speeds, order, linear, solver_options, "", None)
         reached = responses[-1]
         if reached.periodic and all(abs(reached.dynamic_factor - r.dynamic_factor) > COEXISTENCE_TOLERANCE * max(reached.dynamic_factor, r.dynamic_factor)
                                     for r in found):

@@ -240,6 +240,35 @@ def two_way(system):
     return speed_sweep(system, np.linspace(2500, 9000, 110), direction="both")
 
 
+def test_the_second_branch_takes_the_first_only_where_it_follows_it(system, two_way, monkeypatch):
+    """Issue 13: a two-way sweep's downward branch reuses the upward orbit where continuing back
+    reaches it (study._FirstBranch).  It equals the downward branch solved alone, to 1e-8, at every
+    speed where that one is periodic (the band's ends included), with fewer solves."""
+    import gearlib.study as study_module
+
+    speeds = two_way.speed_rpm
+    solves = []
+    solve = study_module.steady_state
+
+    def counting(*args, **kwargs):
+        solves.append(args[1])
+        return solve(*args, **kwargs)
+
+    monkeypatch.setattr(study_module, "steady_state", counting)
+
+    def solved(direction):
+        solves.clear()
+        result = speed_sweep(system, speeds, direction=direction)
+        return result, len(solves)
+
+    (alone, down_solves), (_, up_solves), (both, both_solves) = solved("down"), solved("up"), solved("both")
+    periodic = alone.converged & alone.stable
+    assert np.array_equal(periodic, both.down.converged & both.down.stable)
+    np.testing.assert_allclose(both.down.dynamic_factor[periodic], alone.dynamic_factor[periodic], rtol=1e-8)
+    assert np.abs(both.down.dynamic_factor - both.up.dynamic_factor).max() > 1.0  # the band is in the grid
+    assert both_solves < 0.9 * (up_solves + down_solves), (both_solves, up_solves, down_solves)
+
+
 def test_a_band_of_coexisting_solutions_below_the_main_resonance(two_way):
     """A separating mesh softens: swept down, the response stays on an upper branch well below the
     speed where the upward sweep jumps up (the jump phenomenon of gear rigs).  Measured (issue 14):
