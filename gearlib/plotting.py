@@ -15,6 +15,12 @@ from matplotlib.figure import Figure
 from .geometry import INCH, GearPair, SpurGear
 
 ZONE_COLORS = {"double": "#d95f02", "single": "#1b9e77"}
+FONT_SMALL = 9
+"""Font size of legends, annotations and contour labels, the smallest text of any figure. [pt]
+
+Tick labels are 10 pt (matplotlib's default).  Issue 15: legends of 7-8 pt
+were unreadable on a projector and a phone; ``tests/test_plotting.py``
+checks that no figure has smaller text."""
 POINT_ORDER = ("A", "B", "P", "C", "D")
 
 
@@ -144,7 +150,7 @@ def draw_involute(ax, base_radius: float = 1.0, roll: float = 0.9):
     ax.set_aspect("equal")
     ax.set_xlabel("x / Rb")
     ax.set_ylabel("y / Rb")
-    ax.legend(loc="lower left", fontsize=8)
+    ax.legend(loc="lower left", fontsize=FONT_SMALL)
     ax.set_title(r"$\theta = \beta - \tan^{-1}\beta$ (Eqs. II.1–II.3)")
 
 
@@ -270,7 +276,7 @@ def figure_involutes_in_action(pair: GearPair, position: float | None = None) ->
     fig, (ax0, ax1) = plt.subplots(1, 2, figsize=(11, 5.5), layout="constrained")
     draw_involutes_in_action(ax0, pair, position)
     draw_involutes_in_action(ax1, pair, position, zoom=True)
-    ax1.legend(loc="lower right", fontsize=8)
+    ax1.legend(loc="lower right", fontsize=FONT_SMALL)
     fig.suptitle("Figure II.4 (reproduced): action of one involute against another")
     return fig
 
@@ -336,7 +342,7 @@ def draw_tooth_load(ax, gear: SpurGear, load_radius: float | None = None):
     ax.set_ylim(-half_width * s, half_width * s)
     ax.set_xlabel("X [in]")
     ax.set_ylabel("Y [in]")
-    ax.legend(loc="lower left", fontsize=7)
+    ax.legend(loc="lower left", fontsize=FONT_SMALL)
 
 
 def figure_tooth_load(gear: SpurGear, load_radius: float | None = None) -> Figure:
@@ -416,7 +422,7 @@ def draw_meshing_cycle(ax, pair: GearPair, pinion_rotation: float = 0.0):
     ax.set_ylabel("y [in]")
     handles, labels = ax.get_legend_handles_labels()
     unique = dict(zip(labels, handles))
-    ax.legend(unique.values(), unique.keys(), loc="upper right", fontsize=7, framealpha=0.9)
+    ax.legend(unique.values(), unique.keys(), loc="upper right", fontsize=FONT_SMALL, framealpha=0.9)
 
 
 def draw_contact_zones(ax, pair: GearPair):
@@ -497,7 +503,7 @@ def draw_sliding_velocity(ax, pair: GearPair, pinion_speed_rpm: float = 1000.0):
     ax.set_xlabel("pinion roll angle [deg]")
     ax.set_ylabel("velocity [in/s]")
     ax.set_title(f"at {pinion_speed_rpm:g} rpm (pinion)", fontsize=10)
-    ax.legend(fontsize=8, loc="upper left")
+    ax.legend(fontsize=FONT_SMALL, loc="upper left")
 
 
 def figure_sliding_velocity(pair: GearPair, pinion_speed_rpm: float = 1000.0) -> Figure:
@@ -558,7 +564,7 @@ def draw_segment_model(ax, model, load_radius: float | None = None):
     ax.set_aspect("equal")
     ax.set_xlabel("X along the tooth centre line [in]")
     ax.set_ylabel("Y [in]")
-    ax.legend(loc="lower left", fontsize=7)
+    ax.legend(loc="lower left", fontsize=FONT_SMALL)
 
 
 def figure_segment_model(model, load_radius: float | None = None) -> Figure:
@@ -612,7 +618,7 @@ def draw_fillet_foundation(ax, model, load_radius: float | None = None):
     ax.set_xlim((model.base_x - depth) * s, (g.tip_radius + 0.3 * g.module) * s)
     ax.set_xlabel("X along the tooth centre line [in]")
     ax.set_ylabel("Y [in]")
-    ax.legend(loc="upper left", fontsize=7)
+    ax.legend(loc="upper left", fontsize=FONT_SMALL)
 
 
 def figure_fillet_foundation(model, load_radius: float | None = None) -> Figure:
@@ -655,7 +661,7 @@ def draw_normalized_deformation(ax, cycle, stacked: bool = True):
     ax.set_xlabel("pinion roll angle [deg]")
     ax.set_ylabel(r"normalized deformation $q\,E\,F/W$ [-]")
     ax.set_xlim(roll[0], roll[-1])
-    ax.legend(fontsize=7, loc="upper center", ncol=4)
+    ax.legend(fontsize=FONT_SMALL, loc="upper center", ncol=4)
 
 
 def figure_normalized_deformation(cycle, number: str = "II.10") -> Figure:
@@ -707,7 +713,7 @@ def figure_stiffness_comparison(cycle, iso_single_pair: float, iso_mesh: float, 
     ax1.set_xlabel("pinion roll angle [deg]")
     ax1.set_ylabel("stiffness [lb/in]")
     ax1.set_ylim(0, ax1.get_ylim()[1] * 1.05)
-    ax1.legend(fontsize=8, loc="lower center", ncol=2)
+    ax1.legend(fontsize=FONT_SMALL, loc="lower center", ncol=2)
     fig.suptitle("Figure II.12 (reproduced): deformation components, and stiffness against ISO 6336-1", fontsize=11)
     return fig
 
@@ -781,14 +787,14 @@ def draw_stiffness_and_load_sharing(ax_stiffness, ax_load, cycle, cycles: int = 
                 for ax in (ax_stiffness, ax_load):
                     ax.axvline(at, color="0.75", lw=0.5, ls="--")
                 if k == 0:  # later cycles repeat the letters (C = next A, D = next B)
-                    ax_load.annotate(key, (at, 1.02), ha="center", fontsize=8, fontweight="bold")
+                    ax_load.annotate(key, (at, 1.02), ha="center", fontsize=FONT_SMALL, fontweight="bold")
     ax_stiffness.set_ylabel(r"stiffness [$10^6$ lb/in]")
     ax_stiffness.set_ylim(0, np.nanmax(total) * 1.15)
-    ax_stiffness.legend(fontsize=7, ncol=5, loc="lower center")
+    ax_stiffness.legend(fontsize=FONT_SMALL, ncol=5, loc="lower center")
     ax_load.set_ylabel("load share [-]")
     ax_load.set_ylim(0, 1.12)
     ax_load.set_xlabel("pinion roll angle [deg]")
-    ax_load.legend(fontsize=7, ncol=4, loc="lower center")
+    ax_load.legend(fontsize=FONT_SMALL, ncol=4, loc="lower center")
 
 
 def figure_stiffness_and_load_sharing(cycle, cycles: int = 3, caption: str = "") -> Figure:
@@ -867,7 +873,7 @@ def figure_regimes(pair, transmitted_load: float, speeds_rpm, **lubrication) -> 
     ax.set_ylim(0, None)
     ax.set_xlabel(r"specific film thickness $\lambda = h_{min}/S''$ (Eq. II.56)")
     ax.set_ylabel("mean friction coefficient along the path")
-    ax.legend(fontsize=8, loc="lower left")
+    ax.legend(fontsize=FONT_SMALL, loc="lower left")
     fig.suptitle(
         f"Figure II.16 (reproduced, computed): regimes and friction, speed {min(speeds_rpm):g}-{max(speeds_rpm):g} rpm",
         fontsize=10,
@@ -910,7 +916,7 @@ def figure_friction_coefficient(lubs, number: str) -> Figure:
         line = draw_friction_along_path(ax, lub, label=f"{lub.speed_rpm:g} rpm")
         line.set_linestyle(styles[k % len(styles)])
     ax.set_ylim(0, None)
-    ax.legend(fontsize=8)
+    ax.legend(fontsize=FONT_SMALL)
     names = {"buckingham": "Buckingham's model (Eq. II.58)", "benedict-kelley": "Benedict and Kelley's model (Eq. II.59)"}
     model = lubs[0].model
     fig.suptitle(
@@ -940,7 +946,7 @@ def draw_friction_torques(ax, lub):
     _mark_points(ax, pair)
     ax.set_xlabel("pinion roll angle [deg]")
     ax.set_ylabel("friction torque [lb in]")
-    ax.legend(fontsize=7, loc="lower left")
+    ax.legend(fontsize=FONT_SMALL, loc="lower left")
 
 
 def figure_friction_torques(lub, number: str) -> Figure:
@@ -976,12 +982,12 @@ def draw_film_along_path(ax, lub):
     for limit in REGIME_LIMITS:
         if limit * roughness_uin < top:
             ax.axhline(limit * roughness_uin, color="0.4", lw=0.8, ls=":")
-            ax.annotate(f"λ = {limit:g}", (roll[0], limit * roughness_uin), xytext=(2, 2), textcoords="offset points", fontsize=8)
+            ax.annotate(f"λ = {limit:g}", (roll[0], limit * roughness_uin), xytext=(2, 2), textcoords="offset points", fontsize=FONT_SMALL)
     twin = ax.twinx()
     twin.set_ylim(0, top / roughness_uin)
     twin.set_ylabel(r"$\lambda = h_{min}/S''$ [-]")
     _mark_points(ax, lub.cycle.pair)
-    ax.legend(fontsize=8, loc="lower center")
+    ax.legend(fontsize=FONT_SMALL, loc="lower center")
     return twin
 
 
@@ -1056,7 +1062,7 @@ def figure_flow_chart() -> Figure:
             ax.annotate("", xy=(0, y - 0.75), xytext=(0, y - 0.4), arrowprops=dict(arrowstyle="-|>", color="k"))
     # the loop goes back up: from the periodicity test to the next period map
     ax.annotate("", xy=(2.4, -5 * 1.15), xytext=(2.4, -6 * 1.15), arrowprops=dict(arrowstyle="-|>", color="C3", connectionstyle="arc3,rad=0.6"))
-    ax.text(2.75, -5.6 * 1.15, "not yet periodic:\nnext iterate", fontsize=8, color="C3", va="center")
+    ax.text(2.75, -5.6 * 1.15, "not yet periodic:\nnext iterate", fontsize=FONT_SMALL, color="C3", va="center")
     ax.set_xlim(-2.6, 4.0)
     ax.set_ylim(-len(steps) * 1.15 + 0.5, 0.6)
     fig.suptitle("Figure III.2 (schematic): flow chart of the computational procedure", fontsize=11)
@@ -1075,7 +1081,7 @@ def figure_mode_shapes(modal) -> Figure:
     ax.set_xticks(range(4), DOF_NAMES)
     ax.set_ylabel("relative amplitude [-]")
     ax.set_ylim(-1.15, 1.6)
-    ax.legend(fontsize=8, loc="upper center")
+    ax.legend(fontsize=FONT_SMALL, loc="upper center")
     fig.suptitle("Mode shapes of the four-inertia model (§III.2)", fontsize=11)
     return fig
 
@@ -1113,7 +1119,7 @@ def draw_dynamic_load(ax, responses, static_cycle=None, per_tooth: bool = True, 
     ax.set_xlabel("pinion roll angle [deg]")
     ax.set_ylabel("tooth load [lb]" if per_tooth else "dynamic mesh load [lb]")
     ax.set_ylim(bottom=min(0.0, ax.get_ylim()[0]))
-    ax.legend(fontsize=8, loc="upper right")
+    ax.legend(fontsize=FONT_SMALL, loc="upper right")
 
 
 def along_path_static(cycle):
@@ -1193,7 +1199,7 @@ def figure_dynamic_factor(sweep, critical_speeds=None, label: str = "gearlib", c
                 where = {"down": ", swept down", "up": ", swept up"}.get(result.branch_of(peak), "") if result.direction == "both" else ""
                 ax.annotate(
                     f"{peak.kind} resonance{where}\n{peak.speed_rpm:.0f} rpm, DF {peak.dynamic_factor:.2f}",
-                    (peak.speed_rpm, peak.dynamic_factor), xytext=(12 * side, 8), textcoords="offset points", fontsize=8,
+                    (peak.speed_rpm, peak.dynamic_factor), xytext=(12 * side, 8), textcoords="offset points", fontsize=FONT_SMALL,
                     ha="left" if side > 0 else "right", color="k" if k == 0 else color,
                     arrowprops=dict(arrowstyle="-", color="0.4" if k == 0 else color),
                 )
@@ -1202,14 +1208,14 @@ def figure_dynamic_factor(sweep, critical_speeds=None, label: str = "gearlib", c
                 if result.speed_rpm.min() <= n <= result.speed_rpm.max():
                     ax.axvline(n, color="0.5" if k == 0 else color, ls="--" if k == 0 else ":", lw=0.8)
                     ax.annotate(f"critical {n:.0f} rpm", (n, 1.0), xycoords=("data", "axes fraction"), xytext=(2 * side, -12 - 11 * k),
-                                textcoords="offset points", fontsize=8, ha="left" if side > 0 else "right", color="0.4" if k == 0 else color)
+                                textcoords="offset points", fontsize=FONT_SMALL, ha="left" if side > 0 else "right", color="0.4" if k == 0 else color)
     ax.set_xlabel("pinion speed [rpm]")
     ax.set_ylabel("dynamic factor (dynamic / static load)")
     ax.set_ylim(bottom=0, top=max(float(np.nanmax(result.dynamic_factor)) for _, result, *_ in series) * 1.25)
     if compare:  # below the axes: inside, it would cover the curves or the annotations
-        fig.legend(*ax.get_legend_handles_labels(), fontsize=7.5, loc="outside lower center", ncol=2)
+        fig.legend(*ax.get_legend_handles_labels(), fontsize=FONT_SMALL, loc="outside lower center", ncol=2)
     else:
-        ax.legend(fontsize=8, loc="upper right")
+        ax.legend(fontsize=FONT_SMALL, loc="upper right")
     fig.suptitle(title or "Figure III.4 (reproduced): dynamic load response against speed", fontsize=11)
     return fig
 
@@ -1236,14 +1242,14 @@ def figure_response_contour(sweep) -> Figure:
     position = np.arange(1, n + 1)
     ratio = sweep.dynamic_load / sweep.static_load
     contour = ax.contour(position, sweep.speed_rpm, ratio, levels=12, cmap="viridis", linewidths=1)
-    ax.clabel(contour, fontsize=7, fmt="%.1f")
+    ax.clabel(contour, fontsize=FONT_SMALL, fmt="%.1f")
     ax.contourf(position, sweep.speed_rpm, sweep.separation.astype(float), levels=[0.5, 1.5], colors=["#fb9a99"], alpha=0.6)
     ax.plot([], [], "s", color="#fb9a99", label="teeth separate")
     peak_position = np.argmax(ratio, axis=1) + 1
     ax.plot(peak_position, sweep.speed_rpm, ".", color="k", ms=3, label="highest load at each speed")
     ax.set_xlabel("contact position (1 = A, over one mesh cycle)")
     ax.set_ylabel("pinion speed [rpm]")
-    ax.legend(fontsize=8, loc="upper right")
+    ax.legend(fontsize=FONT_SMALL, loc="upper right")
     fig.suptitle("Figure III.6 (reproduced): contour plot of the dynamic response (dynamic / static load)", fontsize=11)
     return fig
 
@@ -1258,7 +1264,7 @@ def figure_parameter_effect(results: dict, parameter_label: str, number: str, ti
     ax.set_xlabel("pinion speed [rpm]")
     ax.set_ylabel("dynamic factor")
     ax.set_ylim(bottom=0)
-    ax.legend(fontsize=8, loc="upper right")
+    ax.legend(fontsize=FONT_SMALL, loc="upper right")
     fig.suptitle(f"Figure {number} (reproduced): {title}", fontsize=11)
     return fig
 
@@ -1310,7 +1316,7 @@ def draw_comparison(ax, sweep, ratings: dict, digitized=()):
     ax.set_xlabel("pinion speed [rpm]")
     ax.set_ylabel("dynamic load / static load")
     ax.set_ylim(0.8, max(4.0, float(np.nanmax(sweep.dynamic_factor)) * 1.1))
-    ax.legend(fontsize=7.5, loc="upper left")
+    ax.legend(fontsize=FONT_SMALL, loc="upper left")
 
 
 def figure_comparison(sweep, ratings: dict, digitized=()) -> Figure:

@@ -1246,7 +1246,7 @@ class StudyExplorer(SweepingExplorer):
         ax.set_xlabel("pinion speed [rpm]")
         ax.set_ylabel("dynamic factor")
         ax.set_ylim(bottom=0)
-        ax.legend(fontsize=8, loc="upper right")
+        ax.legend(fontsize=plotting.FONT_SMALL, loc="upper right")
         rows = [(p.kind + " resonance", f"{p.speed_rpm:.0f} rpm, DF {p.dynamic_factor:.3f}") for p in sweep.peaks if p.kind != "other"]
         rows += [("two solutions", f"{low:.0f}-{high:.0f} rpm") for low, high in sweep.bands]
         rows.append(("speeds solved", f"{sweep.speed_rpm.size}{' x 2 directions' if sweep.direction == 'both' else ''} ({int((~sweep.converged).sum())} not converged)"))

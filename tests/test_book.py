@@ -430,14 +430,20 @@ def test_page_renders_offline_in_a_browser(chromium, served_book, book, docname)
         assert player["icons"] == player["buttons"] > 0, f"player buttons without their icons (Font Awesome missing?): {player}"
 
 
-@pytest.mark.parametrize("path", [p for p in COMMITTED_NOTEBOOKS if not p.name.startswith("07")], ids=lambda p: p.stem)
+@pytest.mark.parametrize("path", COMMITTED_NOTEBOOKS, ids=lambda p: p.stem)
 def test_chapter_ends_with_exercises_and_hidden_solutions(path):
-    """Each chapter ends with two to four exercises; their solutions are code cells hidden behind a toggle
-    (the book build executes them, so a failing solution fails the build)."""
+    """Each chapter ends with three to five exercises (issue 15: at least three, chapter 7 included).
+    Each solution is a code cell hidden behind a toggle (the book build executes it, so a failing
+    solution fails the build), followed by its interpretation: a markdown cell holding a folded
+    ``{admonition} Interpretation`` (``:class: dropdown``) that says what a student should conclude."""
     cells = json.loads(path.read_text(encoding="utf-8"))["cells"]
-    solutions = [c for c in cells if c["cell_type"] == "code" and "hide-cell" in c.get("metadata", {}).get("tags", [])]
-    assert 2 <= len(solutions) <= 4, f"{path.name}: {len(solutions)} exercise solutions"
     assert any("## Exercises" in "".join(c["source"]) for c in cells if c["cell_type"] == "markdown")
+    solutions = [k for k, c in enumerate(cells) if c["cell_type"] == "code" and "hide-cell" in c.get("metadata", {}).get("tags", [])]
+    assert 3 <= len(solutions) <= 5, f"{path.name}: {len(solutions)} exercise solutions"
+    for k in solutions:
+        after = "".join(cells[k + 1]["source"]) if k + 1 < len(cells) and cells[k + 1]["cell_type"] == "markdown" else ""
+        assert "{admonition} Interpretation" in after and ":class: dropdown" in after, (
+            f"{path.name}: the solution in cell {k} is not followed by a folded Interpretation admonition")
 
 
 # Issue 15: nothing wider than the column is cut off without a visible scroll bar (book/_js/book.css).

@@ -1,0 +1,97 @@
+"""The book's figures and the explorers' panels: no text smaller than plotting.FONT_SMALL (issue 15).
+
+Each figure function of :mod:`gearlib.plotting` is drawn here with the inputs
+its chapter gives it (the nasa-baseline case; shorter speed grids), and every
+visible text of the figure (titles, labels, tick labels, legends,
+annotations, contour labels) is measured after a draw.
+"""
+
+import warnings
+
+import matplotlib
+
+matplotlib.use("Agg")
+
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+import pytest  # noqa: E402
+from matplotlib.text import Text  # noqa: E402
+
+import gearlib.plotting as gp  # noqa: E402
+from gearlib.case import load_case  # noqa: E402
+from gearlib.dynamics import steady_state  # noqa: E402
+from gearlib.lubrication import lubrication_cycle  # noqa: E402
+from gearlib.stiffness import ToothModel  # noqa: E402
+from gearlib.study import speed_sweep  # noqa: E402
+
+
+def smallest_text(figure) -> tuple[float, str]:
+    """(size [pt], text) of the smallest visible, non-empty text of ``figure``."""
+    figure.canvas.draw()
+    sizes = [(t.get_fontsize(), t.get_text()) for t in figure.findobj(Text) if t.get_visible() and t.get_text().strip()]
+    return min(sizes)
+
+
+@pytest.fixture(scope="module")
+def inputs():
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        case = load_case("nasa-baseline")
+        system = case.gear_system()
+        cycle = case.mesh_cycle()
+        speeds = np.linspace(2000, 12000, 30)
+        sweep = speed_sweep(system, speeds)
+        lubs = [lubrication_cycle(cycle, rpm, **case.lubrication_options) for rpm in (1000, 10000)]
+        return {
+            "case": case, "pair": case.pair, "cycle": cycle, "system": system, "sweep": sweep, "lubs": lubs,
+            "model": ToothModel.from_gear(case.pair.pinion, segments=20, fillet_segments=10),
+            "responses": [steady_state(system, rpm) for rpm in (3000, 7000)],
+            "ratings": case.ratings(speeds),
+        }
+
+
+FIGURES = {
+    "figure_involute": lambda i: gp.figure_involute(),
+    "figure_roll_angle": lambda i: gp.figure_roll_angle(),
+    "figure_involutes_in_action": lambda i: gp.figure_involutes_in_action(i["pair"]),
+    "figure_tooth_load": lambda i: gp.figure_tooth_load(i["pair"].pinion),
+    "figure_meshing_cycle": lambda i: gp.figure_meshing_cycle(i["pair"]),
+    "figure_sliding_velocity": lambda i: gp.figure_sliding_velocity(i["pair"]),
+    "figure_segment_model": lambda i: gp.figure_segment_model(i["model"]),
+    "figure_fillet_foundation": lambda i: gp.figure_fillet_foundation(i["model"]),
+    "figure_normalized_deformation": lambda i: gp.figure_normalized_deformation(i["cycle"]),
+    "figure_stiffness_comparison": lambda i: gp.figure_stiffness_comparison(i["cycle"], 14e9, 18e9, 3.5355e6 * 175.126835),
+    "figure_stiffness_and_load_sharing": lambda i: gp.figure_stiffness_and_load_sharing(i["cycle"]),
+    "figure_regimes": lambda i: gp.figure_regimes(i["pair"], i["case"].transmitted_load, np.geomspace(100, 30000, 6)),
+    "figure_friction_coefficient": lambda i: gp.figure_friction_coefficient(i["lubs"], "II.17"),
+    "figure_friction_torques": lambda i: gp.figure_friction_torques(i["lubs"][0], "II.19"),
+    "figure_model_schematic": lambda i: gp.figure_model_schematic(),
+    "figure_flow_chart": lambda i: gp.figure_flow_chart(),
+    "figure_mode_shapes": lambda i: gp.figure_mode_shapes(i["system"].modal()),
+    "figure_dynamic_load": lambda i: gp.figure_dynamic_load(i["responses"], i["cycle"]),
+    "figure_dynamic_factor": lambda i: gp.figure_dynamic_factor(i["sweep"], i["system"].modal().critical_speeds),
+    "figure_dynamic_factor compared": lambda i: gp.figure_dynamic_factor(i["sweep"], label="a", compare={"b": (i["sweep"], [])}),
+    "figure_response_surface": lambda i: gp.figure_response_surface(i["sweep"]),
+    "figure_response_contour": lambda i: gp.figure_response_contour(i["sweep"]),
+    "figure_parameter_effect": lambda i: gp.figure_parameter_effect({0.05: i["sweep"], 0.1: i["sweep"]}, "mesh damping ratio", "III.8", "effect of damping"),
+    "figure_comparison": lambda i: gp.figure_comparison(i["sweep"], i["ratings"]),
+}
+
+
+@pytest.mark.parametrize("name", FIGURES)
+def test_no_figure_text_is_smaller_than_font_small(inputs, name):
+    figure = FIGURES[name](inputs)
+    try:
+        size, text = smallest_text(figure)
+    finally:
+        plt.close(figure)
+    assert size >= gp.FONT_SMALL, f"{name}: {text!r} is {size:g} pt, below {gp.FONT_SMALL} pt"
+
+
+@pytest.mark.parametrize("builder", ["geometry", "stiffness", "lubrication", "dynamics", "study", "comparison"])
+def test_no_explorer_text_is_smaller_than_font_small(builder):
+    from gearlib import widgets
+
+    explorer = getattr(widgets, f"{builder}_explorer")()
+    size, text = smallest_text(explorer.figure)
+    assert size >= gp.FONT_SMALL, f"{builder} explorer: {text!r} is {size:g} pt, below {gp.FONT_SMALL} pt"
