@@ -33,14 +33,18 @@ launch_buttons:
   thebe: false            # no live kernel from the static pages
 
 repository:
-  url: ""                 # no repository buttons or links
+  # The project's repository: every page's repository button links to it, and "Run it live"
+  # (book/live.md, through book/_ext/repository_url.py) tells readers to clone it.
+  # A teacher who publishes a copy sets the copy's address here.
+  url: "https://github.com/gearlib/gearlib"
+  branch: main
 html:
-  use_repository_button: false
+  use_repository_button: true
   use_issues_button: false
   use_edit_page_button: false
 
 sphinx:
-  local_extensions:       # puts book/_ext on sys.path; the extension itself is listed below
+  local_extensions:       # puts book/_ext on sys.path; the extensions themselves are listed below
     report_bibstyle: book/_ext
   config:
     # Jupyter Book 1's default extensions, minus sphinx.ext.intersphinx (it can only
@@ -64,6 +68,7 @@ sphinx:
       - sphinx_book_theme
       - sphinxcontrib.bibtex
       - report_bibstyle
+      - repository_url
       - sphinx.ext.autodoc
       - sphinx.ext.napoleon
       - sphinx.ext.viewcode

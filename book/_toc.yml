@@ -4,6 +4,7 @@
 format: jb-book
 root: book/intro
 chapters:
+  - file: book/live
   - file: notebooks/01_geometry
   - file: notebooks/02_stiffness
   - file: notebooks/03_lubrication

@@ -26,6 +26,7 @@ import warnings
 from collections import OrderedDict
 from contextlib import contextmanager
 from dataclasses import dataclass
+from pathlib import Path
 
 import ipywidgets as w
 import matplotlib.pyplot as plt
@@ -230,6 +231,23 @@ _COMPUTE_LOCK = threading.RLock()
 LIVE_PNG_COMPRESSION = 1
 """zlib level of the explorers' live PNGs (0-9; the static players keep matplotlib's default). [-]"""
 
+EXPLORER_CLASS = "gearlib-explorer"
+EXPLORER_STYLE = (
+    "<style>"
+    # a slider's value is never cut ("1000.00 - 1" for a speed range): the readout takes the width it needs
+    f".{EXPLORER_CLASS} .widget-readout {{max-width: none; min-width: 4em; overflow: visible}}"
+    # the readout table: a gap between each name and its value
+    ".gearlib-readout td + td {padding-left: 1em}"
+    "</style>"
+)
+"""CSS every explorer carries (in JupyterLab and in the static book), in an HTML widget of its own."""
+
+
+def _signed(value: float) -> str:
+    """``value`` to 3 significant digits with a true minus sign (U+2212), which no reader takes for a dash."""
+    return f"{value:.3g}".replace("-", "\u2212")
+
+
 LIVE_RC = {"axes.titley": 1.0}
 """matplotlib settings while an explorer draws: titles at the top of their panel, not placed above the tick labels."""
 
@@ -255,6 +273,14 @@ def _clear_keeping_ticks(ax) -> None:
     finally:
         for axis in axes:
             del axis.reset_ticks
+
+
+def _free_path(stem: str, suffix: str) -> Path:
+    """``<stem>-<n>.<suffix>`` in the working directory, with the first ``n`` not taken."""
+    n = 1
+    while Path(f"{stem}-{n}.{suffix}").exists():
+        n += 1
+    return Path(f"{stem}-{n}.{suffix}")
 
 
 def _keep_ticks() -> None:
@@ -307,12 +333,16 @@ class Explorer:
         Runs a redraw job: :func:`run_in_thread_from_browser` by default (a
         worker thread for a change from the browser, at once otherwise);
         tests may substitute their own.
+    save_buttons : ipywidgets.HBox
+        "Save PNG" and "Save CSV" (:meth:`save_png`, :meth:`save_csv`), and
+        the line that says where the files went.
     widget : ipywidgets.Widget
         The whole explorer, for display.
     """
 
     controls: dict
     axes: dict
+    name = "explorer"  # for the files it saves: geometry-1.png, ...
     may_be_slow = False  # True where a redraw solves the dynamics (seconds under load)
 
     def _finish(self, figure, layout_rows) -> None:
@@ -333,8 +363,89 @@ class Explorer:
         self._show_output = True  # False while static_player draws its frames
         for control in self.controls.values():
             control.observe(self._on_change, names="value")
-        self.widget = w.VBox([*layout_rows(self), self.status, self.output])
+        self.save_buttons = self._save_buttons()
+        self.widget = w.VBox([w.HTML(EXPLORER_STYLE), *layout_rows(self), self.status, self.output, self.save_buttons])
+        self.widget.add_class(EXPLORER_CLASS)
         self.update()
+
+    def _save_buttons(self) -> w.HBox:
+        saved = w.HTML()
+
+        def clicked(save, kind):
+            def on_click(_button):
+                try:
+                    path = save()
+                except OSError as exc:  # a read-only folder: say so, keep the explorer alive
+                    saved.value = f"<span style='color:#b00020'>could not save the {kind}: {html.escape(str(exc))}</span>"
+                else:
+                    saved.value = f"saved the {kind} as <code>{html.escape(str(path))}</code>"
+            return on_click
+
+        png = w.Button(description="Save PNG", icon="image", tooltip="Save the figure as a PNG file beside the notebook")
+        csv = w.Button(description="Save CSV", icon="table", tooltip="Save the figure's curves as a CSV file beside the notebook")
+        png.on_click(clicked(self.save_png, "figure"))
+        csv.on_click(clicked(self.save_csv, "data"))
+        return w.HBox([png, csv, saved], layout=w.Layout(flex_flow="row wrap", align_items="center"))
+
+    def save_png(self, path=None, dpi: float = 150.0):
+        """Save the current figure as a PNG file and return its path.
+
+        Parameters
+        ----------
+        path : str or path-like, optional
+            Where to write; by default ``<name>-<n>.png`` in the working
+            directory (the notebook's folder in Jupyter), with the first free
+            ``n``, so that saving twice keeps both.
+        dpi : float
+            Resolution, higher than the live image's for print and slides. [1/in]
+        """
+        path = _free_path(self.name, "png") if path is None else Path(path)
+        with _COMPUTE_LOCK:  # not while a redraw changes the figure
+            self.figure.savefig(path, dpi=dpi)
+        return path
+
+    def save_csv(self, path=None):
+        """Save the current figure's curves as a CSV file (:meth:`figure_data`) and return its path.
+
+        Parameters
+        ----------
+        path : str or path-like, optional
+            Where to write; by default ``<name>-<n>.csv`` in the working directory.
+        """
+        path = _free_path(self.name, "csv") if path is None else Path(path)
+        with _COMPUTE_LOCK:
+            frame = self.figure_data()
+        frame.to_csv(path, index=False)
+        return path
+
+    def figure_data(self):
+        """The curves of the current figure as a table, one row per point.
+
+        Columns: ``panel`` (the panel's title, or its name), ``curve`` (the
+        line's legend label, or ``line <k>``), ``x`` and ``y`` (the plotted
+        values, in the axis units of the figure), ``x_label`` and ``y_label``
+        (the axis labels, with their units).  What the figure shows, point for
+        point: a student can plot it again or compare it with a measurement.
+
+        Returns
+        -------
+        pandas.DataFrame
+        """
+        import pandas as pd
+
+        rows = []
+        for name, ax in self.axes.items():
+            panel = ax.get_title() or name
+            for k, line in enumerate(ax.get_lines()):
+                x, y = (np.asarray(v, dtype=float) for v in line.get_data())
+                if x.size == 0:
+                    continue
+                label = line.get_label()
+                curve = label if label and not label.startswith("_") else f"line {k + 1}"
+                rows.append(pd.DataFrame({"panel": panel, "curve": curve, "x": x, "y": y,
+                                          "x_label": ax.get_xlabel(), "y_label": ax.get_ylabel()}))
+        columns = ["panel", "curve", "x", "y", "x_label", "y_label"]
+        return pd.concat(rows, ignore_index=True) if rows else pd.DataFrame(columns=columns)
 
     def compute(self, values: dict):  # pragma: no cover - abstract
         """Control values -> result; everything :meth:`draw` needs is in the result."""
@@ -700,6 +811,8 @@ class GeometryExplorer(Explorer):
     See :class:`Explorer` for the other attributes.
     """
 
+    name = "geometry"
+
     def __init__(self, pair: GearPair | None = None):
         base = pair or GearPair(SpurGear.from_diametral_pitch(36, 8, name="pinion"), SpurGear.from_diametral_pitch(36, 8))
         slider = make_slider
@@ -784,6 +897,8 @@ class StiffnessExplorer(Explorer):
     interfere) shows why.
     """
 
+    name = "stiffness"
+
     def __init__(self, pair: GearPair | None = None, transmitted_load: float = 1000.0 * 4.4482216152605):
         base = pair or GearPair(SpurGear.from_diametral_pitch(36, 8, name="pinion"), SpurGear.from_diametral_pitch(36, 8))
         slider = make_slider
@@ -797,7 +912,7 @@ class StiffnessExplorer(Explorer):
             "diametral_pitch": slider(w.FloatSlider, "diametral pitch [1/in]", round(base.pinion.diametral_pitch, 3), 2.0, 32.0, 0.5),
             "pressure_angle": slider(w.FloatSlider, "pressure angle [deg]", round(float(np.degrees(base.pinion.pressure_angle)), 2), 15.0, 30.0, 0.5),
             "face_width": slider(w.FloatSlider, "face width [in]", round(base.pinion.face_width / INCH, 3), 0.1, 4.0, 0.05),
-            "fillet_radius": slider(w.FloatSlider, "fillet radius [x module]", round(base.pinion.fillet_radius / base.module, 3), 0.1, 0.5, 0.01),
+            "fillet_radius": slider(w.FloatSlider, "fillet [x module]", round(base.pinion.fillet_radius / base.module, 3), 0.1, 0.5, 0.01),
             "load": slider(w.FloatSlider, "load [lbf]", round(transmitted_load / 4.4482216152605, 1), 50.0, 10000.0, 50.0),
             "tip_relief": slider(w.FloatSlider, "tip relief [µin]", 0.0, 0.0, 2000.0, 25.0),
             "spacing_error": slider(w.FloatSlider, "spacing error [µin]", 0.0, -1000.0, 1000.0, 25.0),
@@ -886,6 +1001,8 @@ class LubricationExplorer(Explorer):
     :class:`gearlib.lubrication.LubricationCycle` drawn last.
     """
 
+    name = "lubrication"
+
     def __init__(self, pair: GearPair | None = None, transmitted_load: float = 1000.0 * 4.4482216152605, speed_rpm: float = 1000.0, lubricant=None):
         from .lubrication import DEFAULT_LUBRICANT, FRICTION_MODELS, lubricant_preset
 
@@ -893,9 +1010,9 @@ class LubricationExplorer(Explorer):
         oil = lubricant or lubricant_preset(DEFAULT_LUBRICANT)
         slider = make_slider
         self.controls = {
-            "speed": w.FloatLogSlider(value=speed_rpm, base=10, min=2, max=np.log10(30000), step=0.05, description="pinion speed [rpm]", style=SLIDER_STYLE, layout=w.Layout(**SLIDER_LAYOUT), continuous_update=False),
+            "speed": w.FloatLogSlider(value=speed_rpm, base=10, min=2, max=np.log10(30000), step=0.05, description="pinion speed [rpm]", readout_format=".4g", style=SLIDER_STYLE, layout=w.Layout(**SLIDER_LAYOUT), continuous_update=False),
             "load": slider(w.FloatSlider, "load [lbf]", round(transmitted_load / 4.4482216152605, 1), 50.0, 10000.0, 50.0),
-            "viscosity": w.FloatLogSlider(value=oil.viscosity * 1e3, base=10, min=0, max=np.log10(300), step=0.02, description="viscosity [mPa s]", style=SLIDER_STYLE, layout=w.Layout(**SLIDER_LAYOUT), continuous_update=False),
+            "viscosity": w.FloatLogSlider(value=oil.viscosity * 1e3, base=10, min=0, max=np.log10(300), step=0.02, description="viscosity [mPa s]", readout_format=".3g", style=SLIDER_STYLE, layout=w.Layout(**SLIDER_LAYOUT), continuous_update=False),
             "pressure_viscosity": slider(w.FloatSlider, "alpha [1/GPa]", round(oil.pressure_viscosity * 1e9, 2), 5.0, 35.0, 0.5),
             "roughness": slider(w.FloatSlider, "roughness [µin AA]", 16.0, 2.0, 64.0, 1.0),
             "model": w.Dropdown(options=FRICTION_MODELS, value="benedict-kelley", description="friction model", style=SLIDER_STYLE, layout=w.Layout(**SLIDER_LAYOUT)),
@@ -951,7 +1068,7 @@ class LubricationExplorer(Explorer):
             ("lambda (II.56)", f"{lam.min():.3g} to {lam.max():.3g}"),
             ("regime", regimes),
             ("friction coefficient", f"{lub.friction_coefficient[0][on].min():.4f} to {lub.friction_coefficient[0][on].max():.4f}"),
-            ("friction torque, pinion", f"{t1.min() * scale:.3g} to {t1.max() * scale:.3g} lb in"),
+            ("friction torque, pinion", f"{_signed(t1.min() * scale)} to {_signed(t1.max() * scale)} lb in"),
         ]
         body = "".join(f"<tr><td>{a}</td><td style='text-align:right'>{html.escape(b)}</td></tr>" for a, b in rows)
         notes = "".join(f"<p style='color:#8a6d00;font-size:85%'>&#9888; {html.escape(n)}</p>" for n in validity_notes)
@@ -972,6 +1089,8 @@ class DynamicsExplorer(Explorer):
     from the static state); inside a band of coexisting solutions the other
     stable one (:func:`gearlib.study.solutions_at`) is drawn beside it.
     """
+
+    name = "dynamics"
 
     may_be_slow = True  # one steady state: 0.01-0.1 s, seconds at a low damping ratio on a busy machine
 
@@ -1177,6 +1296,8 @@ class StudyExplorer(SweepingExplorer):
     :class:`SweepingExplorer` for the memo of sweeps.
     """
 
+    name = "study"
+
     def __init__(self, case=None, points: int = 100):
         from .case import load_case
         from .study import PARAMETERS
@@ -1184,11 +1305,13 @@ class StudyExplorer(SweepingExplorer):
         self.case = case or load_case("nasa-baseline")
         self._init_sweeps(points)
         self.controls = {
-            "speeds": w.FloatRangeSlider(value=(1000.0, 14000.0), min=200.0, max=25000.0, step=100.0, description="speeds [rpm]",
+            "speeds": w.FloatRangeSlider(value=(1000.0, 14000.0), min=200.0, max=25000.0, step=100.0, description="speeds [rpm]", readout_format=".0f",
                                          style=SLIDER_STYLE, layout=w.Layout(**SLIDER_LAYOUT), continuous_update=False),
             "parameter": w.Dropdown(options=PARAMETERS, value="mesh_damping_ratio", description="parameter", style=SLIDER_STYLE, layout=w.Layout(**SLIDER_LAYOUT)),
-            # The range of the starting parameter, as react sets it for any parameter.
-            "value": make_slider(w.FloatSlider, STUDY_SLIDERS["mesh_damping_ratio"][0], 0.05, *STUDY_SLIDERS["mesh_damping_ratio"][1:4]),
+            # The range of the starting parameter, at the base case's value, as react sets them for any parameter
+            # (issue 15: it started at 0.05 while the base case's damping is 0.10).
+            "value": make_slider(w.FloatSlider, STUDY_SLIDERS["mesh_damping_ratio"][0], self.base_slider_value("mesh_damping_ratio"),
+                                 *STUDY_SLIDERS["mesh_damping_ratio"][1:4]),
         }
         figure = plt.figure(figsize=(9.5, 4.6))
         grid = figure.add_gridspec(1, 1, left=0.08, right=0.98, bottom=0.12, top=0.95)
@@ -1271,13 +1394,15 @@ class ComparisonExplorer(SweepingExplorer):
     the last results.
     """
 
+    name = "comparison"
+
     def __init__(self, case=None, points: int = 100):
         from .case import load_case
 
         self.case = case or load_case("nasa-baseline")
         self._init_sweeps(points)
         self.controls = {
-            "speeds": w.FloatRangeSlider(value=(500.0, 16000.0), min=200.0, max=25000.0, step=100.0, description="speeds [rpm]",
+            "speeds": w.FloatRangeSlider(value=(500.0, 16000.0), min=200.0, max=25000.0, step=100.0, description="speeds [rpm]", readout_format=".0f",
                                          style=SLIDER_STYLE, layout=w.Layout(**SLIDER_LAYOUT), continuous_update=False),
             "load": make_slider(w.FloatSlider, "load [lbf]", round(self.case.transmitted_load / 4.4482216152605, 1), 100.0, 5000.0, 100.0),
             "agma_quality": make_slider(w.IntSlider, "AGMA Qv", int(self.case.accuracy.get("agma_quality", 11)), 5, 11, 1),

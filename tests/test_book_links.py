@@ -260,3 +260,24 @@ def test_no_page_weighs_10_mb(book, record_property):
     print(f"page sizes (html with its data: URIs, plus local images):\n{table}")
     page, size = sizes[0]
     assert size < MAX_PAGE_BYTES, f"{page} weighs {size / 1024**2:.1f} MB with its images (limit 10 MB)"
+
+
+def test_the_landing_page_names_the_figures_the_index_does_not_reproduce():
+    """Issue 15: the landing page says which figures have no counterpart, and they are the figure
+    index's "not reproduced" rows (book/figures.md), no more and no fewer."""
+    rows = [line.split("|") for line in (ROOT / "book" / "figures.md").read_text(encoding="utf-8").splitlines() if line.startswith("| II")]
+    not_reproduced = {cells[1].strip() for cells in rows if "not reproduced" in cells[-2]}
+    intro = (ROOT / "book" / "intro.md").read_text(encoding="utf-8")
+    claim = intro[intro.index("counterpart computed by gearlib"):][:400]
+    named = set(re.findall(r"\bI{2,3}\.\d+\b", claim))
+    assert not_reproduced and named == not_reproduced, f"landing page names {sorted(named)}, the index {sorted(not_reproduced)}"
+
+
+def test_run_it_live_describes_every_explorer():
+    """Issue 15: book/live.md says what each explorer of gearlib.widgets does, and how to get the repository."""
+    from gearlib import widgets
+
+    live = (ROOT / "book" / "live.md").read_text(encoding="utf-8")
+    builders = [name for name in dir(widgets) if name.endswith("_explorer") and callable(getattr(widgets, name))]
+    assert builders and all(f"`{name}()`" in live for name in builders), [n for n in builders if f"`{n}()`" not in live]
+    assert "{{ repository_url }}" in live and "make lab" in live

@@ -539,3 +539,40 @@ def test_a_redrawn_figure_equals_a_new_explorers(builder):
             fresh.controls[key].value = value
     assert not moved.message
     np.testing.assert_array_equal(_image(moved), _image(fresh))
+
+
+@pytest.mark.parametrize("builder", ["geometry", "lubrication"])
+def test_save_buttons_write_the_figure_and_its_curves(builder, tmp_path, monkeypatch):
+    """Issue 15: one button saves the current figure (PNG), one its curves (CSV), beside the notebook;
+    a second save keeps the first file."""
+    import matplotlib.image as mpimg
+    import pandas as pd
+
+    from gearlib import widgets
+
+    monkeypatch.chdir(tmp_path)
+    explorer = getattr(widgets, f"{builder}_explorer")()
+    png, csv, saved = explorer.save_buttons.children
+    png.click()
+    png.click()
+    csv.click()
+    assert sorted(p.name for p in tmp_path.iterdir()) == [f"{builder}-1.csv", f"{builder}-1.png", f"{builder}-2.png"]
+    assert f"{builder}-1.csv" in saved.value
+    image = mpimg.imread(tmp_path / f"{builder}-1.png")
+    assert image.shape[1] == round(explorer.figure.get_figwidth() * 150)  # 150 dpi
+    table = pd.read_csv(tmp_path / f"{builder}-1.csv")
+    assert list(table.columns) == ["panel", "curve", "x", "y", "x_label", "y_label"]
+    drawn = sum(len(line.get_xdata()) for ax in explorer.axes.values() for line in ax.get_lines())
+    assert len(table) == drawn > 0 and table[["x", "y"]].notna().all().all()
+
+
+def test_a_save_that_cannot_write_says_so(tmp_path):
+    from gearlib import widgets
+
+    explorer = widgets.geometry_explorer()
+    png, _, saved = explorer.save_buttons.children
+    explorer.save_png = lambda: (_ for _ in ()).throw(PermissionError(13, "Permission denied", str(tmp_path)))
+    explorer.save_buttons = explorer._save_buttons()
+    png, _, saved = explorer.save_buttons.children
+    png.click()
+    assert "could not save the figure" in saved.value and "Permission denied" in saved.value
