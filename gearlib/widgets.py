@@ -216,6 +216,14 @@ def make_slider(cls, description, value, lo, hi, step, **kw):
     )
 
 
+def speed_range_slider(value: tuple[float, float]) -> w.FloatRangeSlider:
+    """The sweeping explorers' speed range [rpm], 200-25000 rpm in steps of 100, its value shown whole."""
+    slider = w.FloatRangeSlider(value=value, min=200.0, max=25000.0, step=100.0, description="speeds [rpm]", readout_format=".0f",
+                                style=SLIDER_STYLE, layout=w.Layout(**SLIDER_LAYOUT), continuous_update=False)
+    slider.add_class("gearlib-range")
+    return slider
+
+
 # A redraw that took longer than this shows, the next time, that it is computing. [s]
 BUSY_SECONDS = 0.2
 BUSY_STATUS = "<span class='gearlib-computing' style='color:#555'>&#8987; computing&hellip; (the figure shows the previous values)</span>"
@@ -236,6 +244,7 @@ EXPLORER_STYLE = (
     "<style>"
     # a slider's value is never cut ("1000.00 - 1" for a speed range): the readout takes the width it needs
     f".{EXPLORER_CLASS} .widget-readout {{max-width: none; min-width: 4em; overflow: visible}}"
+    ".gearlib-range .widget-readout {min-width: 7.5em}"
     # the readout table: a gap between each name and its value
     ".gearlib-readout td + td {padding-left: 1em}"
     "</style>"
@@ -1305,8 +1314,7 @@ class StudyExplorer(SweepingExplorer):
         self.case = case or load_case("nasa-baseline")
         self._init_sweeps(points)
         self.controls = {
-            "speeds": w.FloatRangeSlider(value=(1000.0, 14000.0), min=200.0, max=25000.0, step=100.0, description="speeds [rpm]", readout_format=".0f",
-                                         style=SLIDER_STYLE, layout=w.Layout(**SLIDER_LAYOUT), continuous_update=False),
+            "speeds": speed_range_slider((1000.0, 14000.0)),
             "parameter": w.Dropdown(options=PARAMETERS, value="mesh_damping_ratio", description="parameter", style=SLIDER_STYLE, layout=w.Layout(**SLIDER_LAYOUT)),
             # The range of the starting parameter, at the base case's value, as react sets them for any parameter
             # (issue 15: it started at 0.05 while the base case's damping is 0.10).
@@ -1402,8 +1410,7 @@ class ComparisonExplorer(SweepingExplorer):
         self.case = case or load_case("nasa-baseline")
         self._init_sweeps(points)
         self.controls = {
-            "speeds": w.FloatRangeSlider(value=(500.0, 16000.0), min=200.0, max=25000.0, step=100.0, description="speeds [rpm]", readout_format=".0f",
-                                         style=SLIDER_STYLE, layout=w.Layout(**SLIDER_LAYOUT), continuous_update=False),
+            "speeds": speed_range_slider((500.0, 16000.0)),
             "load": make_slider(w.FloatSlider, "load [lbf]", round(self.case.transmitted_load / 4.4482216152605, 1), 100.0, 5000.0, 100.0),
             "agma_quality": make_slider(w.IntSlider, "AGMA Qv", int(self.case.accuracy.get("agma_quality", 11)), 5, 11, 1),
             "iso_grade": make_slider(w.IntSlider, "ISO 1328 grade", int(self.case.accuracy.get("iso_grade", 5)), 2, 10, 1),
