@@ -1105,7 +1105,9 @@ class DynamicsExplorer(Explorer):
 
     def __init__(self, case=None):
         from .case import load_case
+        from .dynamics.kernel import warm_up
 
+        warm_up()  # the compiled period map loads now (0.5 s), not in the first redraw whose teeth separate
         self.case = case or load_case("nasa-baseline")
         slider = make_slider
         self.controls = {
@@ -1256,7 +1258,10 @@ class SweepingExplorer(Explorer):
     memo_size = 12
 
     def _init_sweeps(self, points: int) -> None:
+        from .dynamics.kernel import warm_up
         from .study import speed_sweep
+
+        warm_up()  # the compiled period map loads now (0.5 s), not in the first redraw that solves a sweep
 
         self.points = points
         self.sweeps = LRU(self.memo_size)
