@@ -1228,16 +1228,23 @@ def figure_response_surface(sweep) -> Figure:
     position, speed = np.meshgrid(np.arange(1, n + 1), sweep.speed_rpm)
     ax.plot_surface(speed, position, sweep.dynamic_load / sweep.static_load, cmap="viridis", linewidth=0, antialiased=True, rcount=80, ccount=60)
     ax.set_xlabel("speed [rpm]")
-    ax.set_ylabel("contact position")
+    ax.set_ylabel(f"contact position (1-{n}, one mesh cycle)")
     ax.set_zlabel("dynamic load / static load")
     ax.view_init(elev=30, azim=-60)
     fig.suptitle("Figure III.5 (reproduced): system dynamic response", fontsize=11)
     return fig
 
 
-def figure_response_contour(sweep) -> Figure:
-    """Figure III.6 (reproduced): contour of the dynamic factor, separation shaded."""
-    fig, ax = plt.subplots(figsize=(8.5, 5), layout="constrained")
+def figure_response_contour(sweep, pair=None) -> Figure:
+    """Figure III.6 (reproduced): contour of the dynamic factor, separation shaded.
+
+    Positions are numbered 1 to n over one mesh cycle (the report's 121),
+    1 at A.  With ``pair`` (the sweep's :class:`gearlib.geometry.GearPair`),
+    the points A, B and C of the line of action are marked: the cycle runs
+    from A to C, the double-contact zone from A to B (where the report
+    places the separation), single contact from B to C.
+    """
+    fig, ax = plt.subplots(figsize=(8.5, 5.4), layout="constrained")
     n = sweep.dynamic_load.shape[1]
     position = np.arange(1, n + 1)
     ratio = sweep.dynamic_load / sweep.static_load
@@ -1247,24 +1254,43 @@ def figure_response_contour(sweep) -> Figure:
     ax.plot([], [], "s", color="#fb9a99", label="teeth separate")
     peak_position = np.argmax(ratio, axis=1) + 1
     ax.plot(peak_position, sweep.speed_rpm, ".", color="k", ms=3, label="highest load at each speed")
-    ax.set_xlabel("contact position (1 = A, over one mesh cycle)")
+    if pair is not None and sweep.roll_angle is not None:
+        path = sweep.roll_angle * pair.pinion.base_radius
+        points = pair.line_of_action_points
+        b = float(np.interp(points["B"], path, position))
+        ax.axvspan(position[0], b, color=ZONE_COLORS["double"], alpha=0.08, lw=0, label="double contact A-B")
+        for name in ("A", "B", "C"):
+            at = float(np.interp(points[name], path, position, right=np.nan))
+            if name == "C" and not np.isfinite(at):  # the cycle ends one base pitch after A, at C
+                at = float(n)
+            ax.axvline(at, color="k", lw=1.0, ls="--")
+            ax.annotate(name, (at, 1.0), xycoords=("data", "axes fraction"), xytext=(0, 3), textcoords="offset points",
+                        ha="center", va="bottom", fontsize=10, fontweight="bold")
+    ax.set_xlabel(f"contact position (1 to {n} over one mesh cycle, 1 = A)")
     ax.set_ylabel("pinion speed [rpm]")
-    ax.legend(fontsize=FONT_SMALL, loc="upper right")
+    fig.legend(*ax.get_legend_handles_labels(), fontsize=FONT_SMALL, loc="outside lower center", ncol=3)
     fig.suptitle("Figure III.6 (reproduced): contour plot of the dynamic response (dynamic / static load)", fontsize=11)
     return fig
 
 
 def figure_parameter_effect(results: dict, parameter_label: str, number: str, title: str) -> Figure:
-    """Figures III.7-III.11 (reproduced): dynamic factor against speed for each parameter value."""
-    fig, ax = plt.subplots(figsize=(8, 4.6), layout="constrained")
+    """Figures III.7-III.11 (reproduced): dynamic factor against speed for each parameter value.
+
+    Each curve is the sweep's :attr:`~gearlib.study.SweepResult.dynamic_factor`
+    (for a two-way sweep the envelope of both branches); its legend gives the
+    highest peak of that curve.
+    """
+    fig, ax = plt.subplots(figsize=(8, 5.2), layout="constrained")
     for value, sweep in results.items():
         peak = sweep.peaks[0] if sweep.peaks else None
-        label = f"{parameter_label} = {value:g}" + (f"  (peak {peak.dynamic_factor:.2f} at {peak.speed_rpm:.0f} rpm)" if peak else "")
+        where = "envelope peak" if sweep.direction == "both" else "peak"
+        label = f"{parameter_label} = {value:g}" + (f"  ({where} {peak.dynamic_factor:.3f} at {peak.speed_rpm:.0f} rpm)" if peak else "")
         ax.plot(sweep.speed_rpm, sweep.dynamic_factor, lw=1.6, label=label)
     ax.set_xlabel("pinion speed [rpm]")
-    ax.set_ylabel("dynamic factor")
+    ax.set_ylabel("dynamic factor" + (" (envelope of both branches)" if any(s.direction == "both" for s in results.values()) else ""))
     ax.set_ylim(bottom=0)
-    ax.legend(fontsize=FONT_SMALL, loc="upper right")
+    # below the axes: inside, a legend can cover a peak
+    fig.legend(*ax.get_legend_handles_labels(), fontsize=FONT_SMALL, loc="outside lower center", ncol=2)
     fig.suptitle(f"Figure {number} (reproduced): {title}", fontsize=11)
     return fig
 
@@ -1324,4 +1350,75 @@ def figure_comparison(sweep, ratings: dict, digitized=()) -> Figure:
     fig, ax = plt.subplots(figsize=(8.5, 5), layout="constrained")
     draw_comparison(ax, sweep, ratings, digitized)
     fig.suptitle("Figure III.12 (reproduced): simulation, empirical formulas and today's standards", fontsize=10)
+    return fig
+
+
+# ---------------------------------------------------------------------------
+# Parametric study (§III.3.2): Figure III.7 in the report's form
+# ---------------------------------------------------------------------------
+
+
+def draw_load_effect(ax, table):
+    """Maximum dynamic load [lb] against transmitted load [lb], one curve per speed (Figure III.7).
+
+    ``table`` is :func:`gearlib.study.load_effect`.  The branch swept up is
+    drawn solid with circles; where the branch swept down differs at some
+    load (a band of coexisting solutions), it is drawn dashed with squares
+    in the same colour.  The dotted line is dynamic load = transmitted load
+    (a dynamic factor of 1).
+    """
+    scale = 1 / 4.4482216152605  # N -> lb
+    for k, (rpm, rows) in enumerate(table.groupby("speed_rpm", sort=False)):
+        color = f"C{k}"
+        load = rows["transmitted_load_N"].to_numpy() * scale
+        ax.plot(load, rows["up_N"].to_numpy() * scale, "o-", color=color, lw=1.6, ms=4,
+                label=f"{rpm:.0f} rpm" + (", swept up" if rows["coexist"].any() else ""))
+        if rows["coexist"].any():
+            ax.plot(load, rows["down_N"].to_numpy() * scale, "s--", color=color, lw=1.4, ms=4, mfc="none",
+                    label=f"{rpm:.0f} rpm, swept down")
+    top = float(table["transmitted_load_N"].max()) * scale
+    ax.plot([0, top], [0, top], ":", color="0.4", lw=1.0, label="dynamic load = transmitted load")
+    ax.set_xlim(0, top * 1.05)
+    ax.set_ylim(0, float(table[["up_N", "down_N"]].to_numpy().max()) * scale * 1.08)
+    ax.set_xlabel("transmitted load [lb]")
+    ax.set_ylabel("maximum dynamic load [lb]")
+    ax.legend(fontsize=FONT_SMALL, loc="upper center", bbox_to_anchor=(0.5, -0.14), ncol=2)  # below: the curves fill the axes
+
+
+def figure_load_effect(loads: dict, speeds_rpm, with_speed_panel: bool = True) -> Figure:
+    """Figure III.7 (reproduced): the maximum dynamic load against the transmitted load, one curve per speed.
+
+    Parameters
+    ----------
+    loads : dict
+        ``{transmitted load [N]: SweepResult}`` (:func:`gearlib.study.parameter_study`
+        over ``"transmitted_load"``), on one speed grid.
+    speeds_rpm : array_like
+        The speeds of the curves (the nearest of the grid). [rpm]
+    with_speed_panel : bool
+        Add a second panel: the dynamic factor against speed for each load
+        (the envelope of both branches), the chosen speeds marked.
+
+    The left panel's data are :func:`gearlib.study.load_effect`.
+    """
+    from .study import load_effect
+
+    table = load_effect(loads, speeds_rpm)
+    if with_speed_panel:
+        fig, (ax, ax_speed) = plt.subplots(1, 2, figsize=(11, 5.6), layout="constrained", width_ratios=(1, 1.15))
+    else:
+        fig, ax = plt.subplots(figsize=(6.5, 5.6), layout="constrained")
+    draw_load_effect(ax, table)
+    ax.set_title("the report's form: one curve per speed", fontsize=10)
+    if with_speed_panel:
+        for value, sweep in loads.items():
+            ax_speed.plot(sweep.speed_rpm, sweep.dynamic_factor, lw=1.4, label=f"{value / 4.4482216152605:g} lb")
+        for rpm in table["speed_rpm"].unique():
+            ax_speed.axvline(rpm, color="0.6", lw=0.8, ls=":")
+        ax_speed.set_xlabel("pinion speed [rpm]")
+        ax_speed.set_ylabel("dynamic factor (envelope of both branches)")
+        ax_speed.set_ylim(bottom=0)
+        ax_speed.set_title("the same sweeps against speed (dotted: the speeds at left)", fontsize=10)
+        ax_speed.legend(fontsize=FONT_SMALL, loc="upper right", title="transmitted load", title_fontsize=FONT_SMALL)
+    fig.suptitle("Figure III.7 (reproduced): effect of the applied load on the dynamic load", fontsize=11)
     return fig

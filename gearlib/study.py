@@ -913,3 +913,80 @@ def study_frame(results: dict[float, SweepResult], parameter: str) -> pd.DataFra
         frame.insert(0, parameter, value)
         rows.append(frame)
     return pd.concat(rows, ignore_index=True)
+
+
+def load_effect(loads: dict[float, SweepResult], speeds_rpm) -> pd.DataFrame:
+    """The maximum dynamic load against the transmitted load at chosen speeds (Figure III.7, §III.3.2).
+
+    The report plots "the maximum dynamic load on the system as a function of
+    the transmitted loads for different speeds".  The maximum dynamic load at
+    a speed is the largest mesh force over the contact positions of one mesh
+    period (:attr:`SweepResult.dynamic_load`), that is the dynamic factor times
+    the static load.
+
+    Parameters
+    ----------
+    loads : dict
+        ``{transmitted load [N]: SweepResult}`` of :func:`parameter_study`
+        over ``"transmitted_load"``, all on one speed grid.
+    speeds_rpm : array_like
+        The speeds of the curves; each is taken at the nearest speed of the
+        grid (the table says which). [rpm]
+
+    Returns
+    -------
+    pandas.DataFrame
+        One row per speed and load, in the order given: ``speed_rpm`` (the
+        grid speed), ``transmitted_load_N``, ``up_N`` and ``down_N`` (the
+        maximum dynamic load on the branch swept up and on the branch swept
+        down; for a one-way sweep both are its own), ``envelope_N`` (the
+        larger periodic one, the design value) and ``coexist`` (the two
+        branches differ there). [N]
+    """
+    rows = []
+    for rpm in np.atleast_1d(speeds_rpm):
+        for load, sweep in loads.items():
+            k = int(np.argmin(np.abs(sweep.speed_rpm - rpm)))
+            up = sweep.up if sweep.up is not None else sweep
+            down = sweep.down if sweep.down is not None else sweep
+            rows.append({
+                "speed_rpm": float(sweep.speed_rpm[k]),
+                "transmitted_load_N": float(load),
+                "up_N": float(up.dynamic_load[k].max()),
+                "down_N": float(down.dynamic_load[k].max()),
+                "envelope_N": float(sweep.dynamic_load[k].max()),
+                "coexist": bool(sweep.coexistence[k]),
+            })
+    return pd.DataFrame(rows)
+
+
+def highest_load_positions(sweep: SweepResult, speeds_rpm) -> pd.DataFrame:
+    """Where in the mesh cycle the dynamic load is highest, at chosen speeds (§III.3.1, Figures III.5-III.6).
+
+    Positions are numbered as the report numbers them: 1 to n over one mesh
+    cycle (the report's 121), 1 at the start of contact A, on the envelope
+    (the rows of :attr:`SweepResult.dynamic_load`).
+
+    Parameters
+    ----------
+    sweep : SweepResult
+        A speed sweep.
+    speeds_rpm : array_like
+        Speeds; each is taken at the nearest speed of the sweep. [rpm]
+
+    Returns
+    -------
+    pandas.DataFrame
+        One row per speed: ``speed_rpm`` (the sweep's speed), ``position``
+        (1 to ``positions``), ``positions`` (n), ``roll_angle_deg`` (the
+        pinion roll angle of that position) and ``dynamic_factor``.
+    """
+    n = sweep.dynamic_load.shape[1]
+    rows = []
+    for rpm in np.atleast_1d(speeds_rpm):
+        k = int(np.argmin(np.abs(sweep.speed_rpm - rpm)))
+        j = int(np.argmax(sweep.dynamic_load[k]))
+        rows.append({"speed_rpm": float(sweep.speed_rpm[k]), "position": j + 1, "positions": n,
+                     "roll_angle_deg": float(np.degrees(sweep.roll_angle[j])) if sweep.roll_angle is not None else np.nan,
+                     "dynamic_factor": float(sweep.dynamic_factor[k])})
+    return pd.DataFrame(rows)

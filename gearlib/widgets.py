@@ -1188,7 +1188,7 @@ class StudyExplorer(SweepingExplorer):
                                          style=SLIDER_STYLE, layout=w.Layout(**SLIDER_LAYOUT), continuous_update=False),
             "parameter": w.Dropdown(options=PARAMETERS, value="mesh_damping_ratio", description="parameter", style=SLIDER_STYLE, layout=w.Layout(**SLIDER_LAYOUT)),
             # The range of the starting parameter, as react sets it for any parameter.
-            "value": make_slider(w.FloatSlider, STUDY_SLIDERS["mesh_damping_ratio"][0], 0.05, *STUDY_SLIDERS["mesh_damping_ratio"][1:4]),
+            "value": make_slider(w.FloatSlider, STUDY_SLIDERS["mesh_damping_ratio"][0], self.base_slider_value("mesh_damping_ratio"), *STUDY_SLIDERS["mesh_damping_ratio"][1:4]),
         }
         figure = plt.figure(figsize=(9.5, 4.6))
         grid = figure.add_gridspec(1, 1, left=0.08, right=0.98, bottom=0.12, top=0.95)
