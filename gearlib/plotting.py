@@ -1290,7 +1290,8 @@ def figure_parameter_effect(results: dict, parameter_label: str, number: str, ti
     ax.set_ylabel("dynamic factor" + (" (envelope of both branches)" if any(s.direction == "both" for s in results.values()) else ""))
     ax.set_ylim(bottom=0)
     # below the axes: inside, a legend can cover a peak
-    fig.legend(*ax.get_legend_handles_labels(), fontsize=FONT_SMALL, loc="outside lower center", ncol=2)
+    handles, labels = ax.get_legend_handles_labels()
+    fig.legend(handles, labels, fontsize=FONT_SMALL, loc="outside lower center", ncol=1 if max(map(len, labels)) > 40 else 2)
     fig.suptitle(f"Figure {number} (reproduced): {title}", fontsize=11)
     return fig
 
