@@ -1389,6 +1389,8 @@ def draw_load_effect(ax, table):
 def figure_load_effect(loads: dict, speeds_rpm, with_speed_panel: bool = True) -> Figure:
     """Figure III.7 (reproduced): the maximum dynamic load against the transmitted load, one curve per speed.
 
+    The left panel's data are :func:`gearlib.study.load_effect`.
+
     Parameters
     ----------
     loads : dict
@@ -1399,8 +1401,6 @@ def figure_load_effect(loads: dict, speeds_rpm, with_speed_panel: bool = True) -
     with_speed_panel : bool
         Add a second panel: the dynamic factor against speed for each load
         (the envelope of both branches), the chosen speeds marked.
-
-    The left panel's data are :func:`gearlib.study.load_effect`.
     """
     from .study import load_effect
 
