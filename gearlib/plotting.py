@@ -158,6 +158,7 @@ def figure_involute(base_radius: float = 1.0, roll: float = 0.9) -> Figure:
     """Figure II.3 (reproduced): involute curve geometry."""
     fig, ax = plt.subplots(figsize=(6, 5.5), layout="constrained")
     draw_involute(ax, base_radius, roll)
+    ax.legend(loc="lower right", fontsize=FONT_SMALL)  # the lower right quadrant is empty; lower left covers the base circle
     fig.suptitle("Figure II.3 (reproduced): involute curve geometry")
     return fig
 
@@ -193,7 +194,11 @@ def draw_roll_angle(ax, base_radius: float = 1.0, increment: float = 0.3, steps:
         ax.plot([0, tx], [0, ty], color="0.6", lw=0.6)
         ax.plot([tx, px], [ty, py], color="C3", lw=0.8)
         ax.plot([px], [py], "o", color="C0", ms=4)
-        ax.annotate(labels[k], (px, py), xytext=(5, -8), textcoords="offset points")
+        # label on the far side of the generating line from the base circle; a and b are close
+        # together near the base circle, so a goes to the left of its point and b to the right
+        normal = np.array([np.sin(b), -np.cos(b)])
+        offset = (-7, -9) if k == 0 else tuple(11 * normal + np.array([3, 0]))
+        ax.annotate(labels[k], (px, py), xytext=offset, textcoords="offset points", ha="center", va="center")
     lengths = base_radius * np.diff(marks**2) / 2
     text = "\n".join(f"{labels[k]}{labels[k + 1]} = {v:.3f} Rb" for k, v in enumerate(lengths))
     ax.text(0.02, 0.98, "arc lengths for equal roll\nincrements:\n" + text, transform=ax.transAxes, va="top", fontsize=9)
@@ -310,10 +315,13 @@ def draw_tooth_load(ax, gear: SpurGear, load_radius: float | None = None):
     qx, qy = float(pts["x"][0]), float(pts["y"][0])
     beta = float(pts["load_angle"][0])
     direction = np.array([-np.sin(beta), -np.cos(beta)])
-    length = 1.2 * gear.module
+    # the arrow's tail stays inside the axes (its top is 1.15 x the tooth's half width), so W
+    # does not run into the title above them
+    top = 1.15 * float(np.max(np.abs(y)))
+    length = min(1.2 * gear.module, max(0.3 * gear.module, (0.85 * top - qy) / np.cos(beta)))
     start = np.array([qx, qy]) - length * direction
     ax.annotate("", xy=(qx * s, qy * s), xytext=(start * s), arrowprops=dict(arrowstyle="-|>", color="C3", lw=2))
-    ax.text(*(start * s), "  W", color="C3", fontsize=12, va="bottom")
+    ax.text(*(start * s), "W  ", color="C3", fontsize=12, ha="right", va="center")
     # the load line continues towards its tangency with the base circle
     end = np.array([qx, qy]) + 1.5 * gear.module * direction
     ax.plot([qx * s, end[0] * s], [qy * s, end[1] * s], color="C3", lw=0.8, ls=":", label="line of action (to the base circle)")
@@ -349,6 +357,8 @@ def figure_tooth_load(gear: SpurGear, load_radius: float | None = None) -> Figur
     """Figure II.7 (reproduced): direction of the transmitted load."""
     fig, ax = plt.subplots(figsize=(7, 6), layout="constrained")
     draw_tooth_load(ax, gear, load_radius)
+    ax.get_legend().remove()   # below the axes: inside, it covers the fillet
+    fig.legend(*ax.get_legend_handles_labels(), loc="outside lower center", ncol=3, fontsize=FONT_SMALL)
     fig.suptitle("Figure II.7 (reproduced): direction of transmitted load")
     return fig
 
@@ -466,6 +476,9 @@ def figure_meshing_cycle(pair: GearPair, pinion_rotation: float = 0.0) -> Figure
     fig, (ax0, ax1) = plt.subplots(2, 1, figsize=(7, 9), height_ratios=[3, 1], layout="constrained")
     draw_meshing_cycle(ax0, pair, pinion_rotation)
     draw_contact_zones(ax1, pair)
+    legend = ax0.get_legend()   # across the top, in the gear body, clear of the teeth
+    ax0.legend(legend.legend_handles, [t.get_text() for t in legend.get_texts()], loc="upper center", ncol=3,
+               fontsize=FONT_SMALL, framealpha=0.9)
     fig.suptitle("Figure II.13 (reproduced): meshing cycle, single and double contact zones")
     return fig
 
@@ -510,6 +523,7 @@ def figure_sliding_velocity(pair: GearPair, pinion_speed_rpm: float = 1000.0) ->
     """Sliding velocity along the path of contact (Eqs. II.5-II.11)."""
     fig, ax = plt.subplots(figsize=(7, 4), layout="constrained")
     draw_sliding_velocity(ax, pair, pinion_speed_rpm)
+    ax.legend(fontsize=FONT_SMALL, loc="lower right")   # upper left covers the rolling velocity
     fig.suptitle("Sliding velocity along the path of contact (Eq. II.11)")
     return fig
 
@@ -571,6 +585,7 @@ def figure_segment_model(model, load_radius: float | None = None) -> Figure:
     """Figure II.8 (reproduced): geometry and segment modelling of the tooth."""
     fig, ax = plt.subplots(figsize=(7, 5.5), layout="constrained")
     draw_segment_model(ax, model, load_radius)
+    ax.legend(loc="lower right", fontsize=FONT_SMALL)   # lower left covers the fillet segments
     fig.suptitle("Figure II.8 (reproduced): segment model of the tooth")
     return fig
 
@@ -625,6 +640,7 @@ def figure_fillet_foundation(model, load_radius: float | None = None) -> Figure:
     """Figure II.9 (reproduced): model of the fillet and foundation."""
     fig, ax = plt.subplots(figsize=(7, 5.5), layout="constrained")
     draw_fillet_foundation(ax, model, load_radius)
+    ax.legend(loc="upper right", fontsize=FONT_SMALL)   # upper left covers the foundation
     fig.suptitle("Figure II.9 (reproduced): fillet and foundation model")
     return fig
 
@@ -857,7 +873,7 @@ def figure_regimes(pair, transmitted_load: float, speeds_rpm, **lubrication) -> 
 
     cycle = mesh_cycle(pair, transmitted_load, positions=41)
     fig, ax = plt.subplots(figsize=(8, 4.8), layout="constrained")
-    draw_regimes(ax)
+    draw_regimes(ax, lam_max=40.0)   # room for the "hydrodynamic" label
     for model in ("buckingham", "benedict-kelley"):
         lam, f = [], []
         for rpm in speeds_rpm:
@@ -869,7 +885,7 @@ def figure_regimes(pair, transmitted_load: float, speeds_rpm, **lubrication) -> 
             f.append(lub.friction_coefficient[0][on].mean())
         ax.plot(lam, f, "o-", color=MODEL_COLORS[model], ms=3, label=f"{model} (Eq. {'II.58' if model == 'buckingham' else 'II.59'})")
     ax.set_xscale("log")
-    ax.set_xlim(min(0.05, min(lam) * 0.8), 20.0)
+    ax.set_xlim(min(0.05, min(lam) * 0.8), 40.0)
     ax.set_ylim(0, None)
     ax.set_xlabel(r"specific film thickness $\lambda = h_{min}/S''$ (Eq. II.56)")
     ax.set_ylabel("mean friction coefficient along the path")
@@ -916,7 +932,7 @@ def figure_friction_coefficient(lubs, number: str) -> Figure:
         line = draw_friction_along_path(ax, lub, label=f"{lub.speed_rpm:g} rpm")
         line.set_linestyle(styles[k % len(styles)])
     ax.set_ylim(0, None)
-    ax.legend(fontsize=FONT_SMALL)
+    ax.legend(fontsize=FONT_SMALL, loc="lower center", ncol=len(lubs))   # one row, below the curves
     names = {"buckingham": "Buckingham's model (Eq. II.58)", "benedict-kelley": "Benedict and Kelley's model (Eq. II.59)"}
     model = lubs[0].model
     fig.suptitle(
