@@ -40,7 +40,7 @@ WIDGET_VIEW = "application/vnd.jupyter.widget-view+json"
 # --- reading built pages ----------------------------------------------------
 
 class _Elements(HTMLParser):
-    """The start tags of a page, each with its attributes and its ancestors' classes."""
+    """The start tags of a page, each with its attributes and its ancestors' classes (and tags, as "<figure>")."""
 
     VOID = {"area", "base", "br", "col", "embed", "hr", "img", "input", "link", "meta", "source", "track", "wbr"}
 
@@ -54,7 +54,7 @@ class _Elements(HTMLParser):
         ancestors = {cls for _, classes in self.open for cls in classes}
         self.found.append((tag, attrs, ancestors))
         if tag not in self.VOID:
-            self.open.append((tag, (attrs.get("class") or "").split()))
+            self.open.append((tag, (attrs.get("class") or "").split() + [f"<{tag}>"]))
 
     def handle_startendtag(self, tag, attrs):
         ancestors = {cls for _, classes in self.open for cls in classes}
@@ -106,11 +106,12 @@ def test_chapter_page_has_executed_outputs(book, docname):
     found = elements(page)
 
     # A player's <img> (matplotlib's to_jshtml) gets its frames from its script, so it has no src here.
+    # A figure is a cell output, or a numbered figure glued from one (myst-nb {glue:figure}, issue 15).
     images = [
         attrs["src"] for tag, attrs, ancestors in found
-        if tag == "img" and "cell_output" in ancestors and not (attrs.get("id") or "").startswith("_anim_img")
+        if tag == "img" and ("cell_output" in ancestors or "<figure>" in ancestors) and not (attrs.get("id") or "").startswith("_anim_img")
     ]
-    assert images, f"{page.name}: no image (matplotlib figure) in any cell output; were the cells executed?"
+    assert images, f"{page.name}: no image (matplotlib figure) in any cell output or glued figure; were the cells executed?"
     for src in images:
         assert src.startswith("data:") or (page.parent / src).is_file(), f"{page.name}: image {src} is not in the build"
 
