@@ -73,6 +73,7 @@ sphinx:
       - sphinx.ext.napoleon
       - sphinx.ext.viewcode
     bibtex_default_style: report  # labels are the report's reference numbers
+    numfig: false                 # captions carry the report's numbers (Figure III.7); Sphinx's own count (Fig. 25) would contradict them
     # API reference (book/api.md).
     napoleon_numpy_docstring: true
     napoleon_google_docstring: false     # numpydoc only: no stray "Args:" parsing

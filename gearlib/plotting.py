@@ -1215,8 +1215,10 @@ def figure_dynamic_factor(sweep, critical_speeds=None, label: str = "gearlib", c
                 where = {"down": ", swept down", "up": ", swept up"}.get(result.branch_of(peak), "") if result.direction == "both" else ""
                 ax.annotate(
                     f"{peak.kind} resonance{where}\n{peak.speed_rpm:.0f} rpm, DF {peak.dynamic_factor:.2f}",
-                    (peak.speed_rpm, peak.dynamic_factor), xytext=(12 * side, 8), textcoords="offset points", fontsize=FONT_SMALL,
-                    ha="left" if side > 0 else "right", color="k" if k == 0 else color,
+                    # the first system's labels above and to the right of its peaks, the others' below and to the
+                    # left: two systems' peaks at nearby speeds would otherwise put their labels on each other
+                    (peak.speed_rpm, peak.dynamic_factor), xytext=(12 * side, 8 if side > 0 else -10), textcoords="offset points",
+                    fontsize=FONT_SMALL, ha="left" if side > 0 else "right", va="bottom" if side > 0 else "top", color="k" if k == 0 else color,
                     arrowprops=dict(arrowstyle="-", color="0.4" if k == 0 else color),
                 )
         if speeds is not None:

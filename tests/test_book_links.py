@@ -281,3 +281,27 @@ def test_run_it_live_describes_every_explorer():
     builders = [name for name in dir(widgets) if name.endswith("_explorer") and callable(getattr(widgets, name))]
     assert builders and all(f"`{name}()`" in live for name in builders), [n for n in builders if f"`{n}()`" not in live]
     assert "{{ repository_url }}" in live and "make lab" in live
+
+
+def test_run_it_live_shows_the_configured_repository(book):
+    """The address in _config.yml reaches the page, its code block included (book/_ext/repository_url.py)."""
+    import html as html_module
+
+    import yaml
+
+    url = yaml.safe_load((ROOT / "_config.yml").read_text(encoding="utf-8"))["repository"]["url"]
+    source = (book.html / "book" / "live.html").read_text(encoding="utf-8")
+    article = source[source.index("<article"):source.index("</article>")]
+    page = html_module.unescape(re.sub(r"<[^>]+>", "", article))
+    assert url and f"git clone {url} gearlib" in page
+    assert "{{" not in page, "a placeholder was left in the page"
+
+
+def test_every_reproduced_figure_links_to_the_figure_itself(book):
+    """Issue 15: a figure index entry that is reproduced links to the numbered figure's anchor
+    (#fig-...), not only to its page; the figures not reproduced are exempt."""
+    rows = parse(Path(book.html).resolve() / FIGURE_INDEX).rows
+    without = [cells[0].strip() for cells, links in rows
+               if cells and FIGURE_NUMBER.fullmatch(cells[0].strip()) and "not reproduced" not in cells[-1]
+               and not any("#fig-" in url for url in links)]
+    assert not without, f"figure index entries without a link to their figure: {without}"
