@@ -108,7 +108,7 @@ def line_of_action_frame(pair: GearPair):
 # ---------------------------------------------------------------------------
 
 
-def draw_involute(ax, base_radius: float = 1.0, roll: float = 0.9):
+def draw_involute(ax, base_radius: float = 1.0, roll: float = 0.9, legend_loc: str | None = "lower left"):
     """Draw Figure II.3: an involute, its base circle and the generating line.
 
     Parameters
@@ -119,6 +119,9 @@ def draw_involute(ax, base_radius: float = 1.0, roll: float = 0.9):
         Base radius (arbitrary length unit). [-]
     roll : float
         Roll angle ``beta`` of the marked point. [rad]
+    legend_loc : str or None
+        Where the legend goes (matplotlib's ``loc``); None draws none (the
+        figure function puts it outside the axes).
     """
     from .geometry import involute_curve
 
@@ -150,15 +153,15 @@ def draw_involute(ax, base_radius: float = 1.0, roll: float = 0.9):
     ax.set_aspect("equal")
     ax.set_xlabel("x / Rb")
     ax.set_ylabel("y / Rb")
-    ax.legend(loc="lower left", fontsize=FONT_SMALL)
+    if legend_loc is not None:
+        ax.legend(loc=legend_loc, fontsize=FONT_SMALL)
     ax.set_title(r"$\theta = \beta - \tan^{-1}\beta$ (Eqs. II.1–II.3)")
 
 
 def figure_involute(base_radius: float = 1.0, roll: float = 0.9) -> Figure:
     """Figure II.3 (reproduced): involute curve geometry."""
     fig, ax = plt.subplots(figsize=(6, 5.5), layout="constrained")
-    draw_involute(ax, base_radius, roll)
-    ax.legend(loc="lower right", fontsize=FONT_SMALL)  # the lower right quadrant is empty; lower left covers the base circle
+    draw_involute(ax, base_radius, roll, legend_loc="lower right")  # the lower right quadrant is empty; lower left covers the base circle
     fig.suptitle("Figure II.3 (reproduced): involute curve geometry")
     return fig
 
@@ -291,7 +294,7 @@ def figure_involutes_in_action(pair: GearPair, position: float | None = None) ->
 # ---------------------------------------------------------------------------
 
 
-def draw_tooth_load(ax, gear: SpurGear, load_radius: float | None = None):
+def draw_tooth_load(ax, gear: SpurGear, load_radius: float | None = None, legend_loc: str | None = "lower left"):
     """Draw Figure II.7: the tooth in its X-Y frame with the transmitted load.
 
     X runs along the tooth centre line from the gear centre, Y across it
@@ -306,6 +309,9 @@ def draw_tooth_load(ax, gear: SpurGear, load_radius: float | None = None):
         The gear.
     load_radius : float or None
         Radius of the load point; default the pitch radius. [m]
+    legend_loc : str or None
+        Where the legend goes (matplotlib's ``loc``); None draws none (the
+        figure function puts it outside the axes).
     """
     s = 1 / INCH
     r = gear.pitch_radius if load_radius is None else load_radius
@@ -350,14 +356,14 @@ def draw_tooth_load(ax, gear: SpurGear, load_radius: float | None = None):
     ax.set_ylim(-half_width * s, half_width * s)
     ax.set_xlabel("X [in]")
     ax.set_ylabel("Y [in]")
-    ax.legend(loc="lower left", fontsize=FONT_SMALL)
+    if legend_loc is not None:
+        ax.legend(loc=legend_loc, fontsize=FONT_SMALL)
 
 
 def figure_tooth_load(gear: SpurGear, load_radius: float | None = None) -> Figure:
     """Figure II.7 (reproduced): direction of the transmitted load."""
     fig, ax = plt.subplots(figsize=(7, 6), layout="constrained")
-    draw_tooth_load(ax, gear, load_radius)
-    ax.get_legend().remove()   # below the axes: inside, it covers the fillet
+    draw_tooth_load(ax, gear, load_radius, legend_loc=None)   # below the axes: inside, it covers the fillet
     fig.legend(*ax.get_legend_handles_labels(), loc="outside lower center", ncol=3, fontsize=FONT_SMALL)
     fig.suptitle("Figure II.7 (reproduced): direction of transmitted load")
     return fig
@@ -375,7 +381,7 @@ def _zones(pair: GearPair):
     return [("A", "D", "double")]
 
 
-def draw_meshing_cycle(ax, pair: GearPair, pinion_rotation: float = 0.0):
+def draw_meshing_cycle(ax, pair: GearPair, pinion_rotation: float = 0.0, legend_loc: str = "upper right", legend_columns: int = 1):
     """Draw Figure II.13: the gears in mesh, the line of action with A B P C D,
     and its single and double contact zones.
 
@@ -388,6 +394,10 @@ def draw_meshing_cycle(ax, pair: GearPair, pinion_rotation: float = 0.0):
     pinion_rotation : float
         Pinion rotation from the position where a pinion tooth is centred
         on the pitch point (counter-clockwise). [rad]
+    legend_loc : str
+        Where the legend goes (matplotlib's ``loc``).
+    legend_columns : int
+        Its number of columns.
     """
     s = 1 / INCH
     p, g = pair.pinion, pair.gear
@@ -432,7 +442,7 @@ def draw_meshing_cycle(ax, pair: GearPair, pinion_rotation: float = 0.0):
     ax.set_ylabel("y [in]")
     handles, labels = ax.get_legend_handles_labels()
     unique = dict(zip(labels, handles))
-    ax.legend(unique.values(), unique.keys(), loc="upper right", fontsize=FONT_SMALL, framealpha=0.9)
+    ax.legend(unique.values(), unique.keys(), loc=legend_loc, ncol=legend_columns, fontsize=FONT_SMALL, framealpha=0.9)
 
 
 def draw_contact_zones(ax, pair: GearPair):
@@ -474,11 +484,8 @@ def draw_contact_zones(ax, pair: GearPair):
 def figure_meshing_cycle(pair: GearPair, pinion_rotation: float = 0.0) -> Figure:
     """Figure II.13 (reproduced): the meshing cycle on the line of action."""
     fig, (ax0, ax1) = plt.subplots(2, 1, figsize=(7, 9), height_ratios=[3, 1], layout="constrained")
-    draw_meshing_cycle(ax0, pair, pinion_rotation)
+    draw_meshing_cycle(ax0, pair, pinion_rotation, legend_loc="upper center", legend_columns=3)   # across the top, in the gear body, clear of the teeth
     draw_contact_zones(ax1, pair)
-    legend = ax0.get_legend()   # across the top, in the gear body, clear of the teeth
-    ax0.legend(legend.legend_handles, [t.get_text() for t in legend.get_texts()], loc="upper center", ncol=3,
-               fontsize=FONT_SMALL, framealpha=0.9)
     fig.suptitle("Figure II.13 (reproduced): meshing cycle, single and double contact zones")
     return fig
 
@@ -488,7 +495,7 @@ def figure_meshing_cycle(pair: GearPair, pinion_rotation: float = 0.0) -> Figure
 # ---------------------------------------------------------------------------
 
 
-def draw_sliding_velocity(ax, pair: GearPair, pinion_speed_rpm: float = 1000.0):
+def draw_sliding_velocity(ax, pair: GearPair, pinion_speed_rpm: float = 1000.0, legend_loc: str | None = "upper left"):
     """Sliding and rolling velocity along the path of contact (Eq. II.11).
 
     Parameters
@@ -499,6 +506,9 @@ def draw_sliding_velocity(ax, pair: GearPair, pinion_speed_rpm: float = 1000.0):
         The gear pair.
     pinion_speed_rpm : float
         Pinion speed. [rpm]
+    legend_loc : str or None
+        Where the legend goes (matplotlib's ``loc``); None draws none (the
+        figure function puts it outside the axes).
     """
     positions = pair.contact_positions(201)
     roll = np.degrees(positions / pair.pinion.base_radius)
@@ -516,14 +526,14 @@ def draw_sliding_velocity(ax, pair: GearPair, pinion_speed_rpm: float = 1000.0):
     ax.set_xlabel("pinion roll angle [deg]")
     ax.set_ylabel("velocity [in/s]")
     ax.set_title(f"at {pinion_speed_rpm:g} rpm (pinion)", fontsize=10)
-    ax.legend(fontsize=FONT_SMALL, loc="upper left")
+    if legend_loc is not None:
+        ax.legend(fontsize=FONT_SMALL, loc=legend_loc)
 
 
 def figure_sliding_velocity(pair: GearPair, pinion_speed_rpm: float = 1000.0) -> Figure:
     """Sliding velocity along the path of contact (Eqs. II.5-II.11)."""
     fig, ax = plt.subplots(figsize=(7, 4), layout="constrained")
-    draw_sliding_velocity(ax, pair, pinion_speed_rpm)
-    ax.legend(fontsize=FONT_SMALL, loc="lower right")   # upper left covers the rolling velocity
+    draw_sliding_velocity(ax, pair, pinion_speed_rpm, legend_loc="lower right")   # upper left covers the rolling velocity
     fig.suptitle("Sliding velocity along the path of contact (Eq. II.11)")
     return fig
 
@@ -544,7 +554,7 @@ LBF_PER_IN = 4.4482216152605 / INCH
 """One lbf/in in N/m."""
 
 
-def draw_segment_model(ax, model, load_radius: float | None = None):
+def draw_segment_model(ax, model, load_radius: float | None = None, legend_loc: str | None = "lower left"):
     """Draw Figure II.8: the segmented cantilever on the real tooth.
 
     Parameters
@@ -555,6 +565,9 @@ def draw_segment_model(ax, model, load_radius: float | None = None):
         The segmented tooth.
     load_radius : float or None
         Radius of the load point; default the pitch radius. [m]
+    legend_loc : str or None
+        Where the legend goes (matplotlib's ``loc``); None draws none (the
+        figure function puts it outside the axes).
     """
     s = 1 / INCH
     g = model.gear
@@ -578,19 +591,19 @@ def draw_segment_model(ax, model, load_radius: float | None = None):
     ax.set_aspect("equal")
     ax.set_xlabel("X along the tooth centre line [in]")
     ax.set_ylabel("Y [in]")
-    ax.legend(loc="lower left", fontsize=FONT_SMALL)
+    if legend_loc is not None:
+        ax.legend(loc=legend_loc, fontsize=FONT_SMALL)
 
 
 def figure_segment_model(model, load_radius: float | None = None) -> Figure:
     """Figure II.8 (reproduced): geometry and segment modelling of the tooth."""
     fig, ax = plt.subplots(figsize=(7, 5.5), layout="constrained")
-    draw_segment_model(ax, model, load_radius)
-    ax.legend(loc="lower right", fontsize=FONT_SMALL)   # lower left covers the fillet segments
+    draw_segment_model(ax, model, load_radius, legend_loc="lower right")   # lower left covers the fillet segments
     fig.suptitle("Figure II.8 (reproduced): segment model of the tooth")
     return fig
 
 
-def draw_fillet_foundation(ax, model, load_radius: float | None = None):
+def draw_fillet_foundation(ax, model, load_radius: float | None = None, legend_loc: str | None = "upper left"):
     """Draw Figure II.9: the fillet, the base section and the foundation lengths.
 
     Shows the base section of thickness ``h_f`` where the fillet tangent
@@ -605,6 +618,9 @@ def draw_fillet_foundation(ax, model, load_radius: float | None = None):
         The segmented tooth.
     load_radius : float or None
         Radius of the load point; default the tip radius. [m]
+    legend_loc : str or None
+        Where the legend goes (matplotlib's ``loc``); None draws none (the
+        figure function puts it outside the axes).
     """
     from .geometry import root_fillet_curve
 
@@ -633,14 +649,14 @@ def draw_fillet_foundation(ax, model, load_radius: float | None = None):
     ax.set_xlim((model.base_x - depth) * s, (g.tip_radius + 0.3 * g.module) * s)
     ax.set_xlabel("X along the tooth centre line [in]")
     ax.set_ylabel("Y [in]")
-    ax.legend(loc="upper left", fontsize=FONT_SMALL)
+    if legend_loc is not None:
+        ax.legend(loc=legend_loc, fontsize=FONT_SMALL)
 
 
 def figure_fillet_foundation(model, load_radius: float | None = None) -> Figure:
     """Figure II.9 (reproduced): model of the fillet and foundation."""
     fig, ax = plt.subplots(figsize=(7, 5.5), layout="constrained")
-    draw_fillet_foundation(ax, model, load_radius)
-    ax.legend(loc="upper right", fontsize=FONT_SMALL)   # upper left covers the foundation
+    draw_fillet_foundation(ax, model, load_radius, legend_loc="upper right")   # upper left covers the foundation
     fig.suptitle("Figure II.9 (reproduced): fillet and foundation model")
     return fig
 
