@@ -220,7 +220,7 @@ def speed_range_slider(value: tuple[float, float]) -> w.FloatRangeSlider:
     """The sweeping explorers' speed range [rpm], 200-25000 rpm in steps of 100, its value shown whole."""
     slider = w.FloatRangeSlider(value=value, min=200.0, max=25000.0, step=100.0, description="speeds [rpm]", readout_format=".0f",
                                 style=SLIDER_STYLE, layout=w.Layout(**SLIDER_LAYOUT), continuous_update=False)
-    slider.add_class("gearlib-range")
+    slider.add_class(RANGE_CLASS)
     return slider
 
 
@@ -240,11 +240,12 @@ LIVE_PNG_COMPRESSION = 1
 """zlib level of the explorers' live PNGs (0-9; the static players keep matplotlib's default). [-]"""
 
 EXPLORER_CLASS = "gearlib-explorer"
+RANGE_CLASS = "gearlib-range"  # the speed range sliders (speed_range_slider); book/_js/book.css styles it too
 EXPLORER_STYLE = (
     "<style>"
     # a slider's value is never cut ("1000.00 - 1" for a speed range): the readout takes the width it needs
     f".{EXPLORER_CLASS} .widget-readout {{max-width: none; min-width: 4em; overflow: visible}}"
-    ".gearlib-range .widget-readout {min-width: 7.5em}"
+    f".{RANGE_CLASS} .widget-readout {{min-width: 7.5em}}"
     # the readout table: a gap between each name and its value
     ".gearlib-readout td + td {padding-left: 1em}"
     "</style>"
@@ -284,16 +285,16 @@ def _clear_keeping_ticks(ax) -> None:
             del axis.reset_ticks
 
 
+def _keep_ticks() -> None:
+    """Stands in for ``Axis.reset_ticks`` during :func:`_clear_keeping_ticks`."""
+
+
 def _free_path(stem: str, suffix: str) -> Path:
     """``<stem>-<n>.<suffix>`` in the working directory, with the first ``n`` not taken."""
     n = 1
     while Path(f"{stem}-{n}.{suffix}").exists():
         n += 1
     return Path(f"{stem}-{n}.{suffix}")
-
-
-def _keep_ticks() -> None:
-    """Stands in for ``Axis.reset_ticks`` during :func:`_clear_keeping_ticks`."""
 
 
 class Explorer:
@@ -372,6 +373,12 @@ class Explorer:
         self._show_output = True  # False while static_player draws its frames
         for control in self.controls.values():
             control.observe(self._on_change, names="value")
+        if self.may_be_slow:
+            # A redraw solves the dynamics: load the compiled period map now (0.5 s), not in the first
+            # redraw whose teeth separate.
+            from .dynamics.kernel import warm_up
+
+            warm_up()
         self.save_buttons = self._save_buttons()
         self.widget = w.VBox([w.HTML(EXPLORER_STYLE), *layout_rows(self), self.status, self.output, self.save_buttons])
         self.widget.add_class(EXPLORER_CLASS)
@@ -597,7 +604,7 @@ class Explorer:
             if result is None:
                 self.readout.value = f"<p style='color:#b00020'><b>No valid gear pair:</b> {html.escape(self.message)}</p>"
                 for ax in self.axes.values():
-                    ax.text(0.5, 0.5, "no valid gear pair:\n" + _wrap(self.message), ha="center", va="center", transform=ax.transAxes, color="#b00020", fontsize=9)
+                    ax.text(0.5, 0.5, "no valid gear pair:\n" + _wrap(self.message), ha="center", va="center", transform=ax.transAxes, color="#b00020", fontsize=plotting.FONT_SMALL)
                     ax.set_axis_off()
             else:
                 for ax in self.axes.values():
@@ -1080,7 +1087,7 @@ class LubricationExplorer(Explorer):
             ("friction torque, pinion", f"{_signed(t1.min() * scale)} to {_signed(t1.max() * scale)} lb in"),
         ]
         body = "".join(f"<tr><td>{a}</td><td style='text-align:right'>{html.escape(b)}</td></tr>" for a, b in rows)
-        notes = "".join(f"<p style='color:#8a6d00;font-size:85%'>&#9888; {html.escape(n)}</p>" for n in validity_notes)
+        notes = notes_html(validity_notes)
         return f"<table class='gearlib-readout'>{body}</table>{notes}"
 
 
@@ -1105,9 +1112,7 @@ class DynamicsExplorer(Explorer):
 
     def __init__(self, case=None):
         from .case import load_case
-        from .dynamics.kernel import warm_up
 
-        warm_up()  # the compiled period map loads now (0.5 s), not in the first redraw whose teeth separate
         self.case = case or load_case("nasa-baseline")
         slider = make_slider
         self.controls = {
@@ -1258,10 +1263,7 @@ class SweepingExplorer(Explorer):
     memo_size = 12
 
     def _init_sweeps(self, points: int) -> None:
-        from .dynamics.kernel import warm_up
         from .study import speed_sweep
-
-        warm_up()  # the compiled period map loads now (0.5 s), not in the first redraw that solves a sweep
 
         self.points = points
         self.sweeps = LRU(self.memo_size)
