@@ -104,11 +104,10 @@ def book(request):
     if missing:
         pytest.fail(f"vendored JavaScript is missing: {missing}. Run `make vendor` (or `make test`).", pytrace=False)
 
-    log = BUILD / "build.log"
     if os.environ.get("GEARLIB_REUSE_BOOK") == "1":  # working on the book's tests only: reuse the last good build
-        if not (log.is_file() and (HTML / "index.html").is_file()):
+        if not (BUILD_LOG.is_file() and (HTML / "index.html").is_file()):
             pytest.fail("GEARLIB_REUSE_BOOK=1, but there is no complete earlier build in _build/", pytrace=False)
-        return Book(html=HTML, output=log.read_text(encoding="utf-8"), seconds=0.0)
+        return Book(html=HTML, output=BUILD_LOG.read_text(encoding="utf-8"), seconds=0.0)
 
     run = getattr(request.config, "workerinput", {}).get("testrunuid")  # None outside pytest-xdist
     with open(BUILD_LOCK, "w") as lock:
@@ -123,6 +122,7 @@ def book(request):
 
 BUILD_LOCK = ROOT / ".book-build.lock"  # outside _build/, which each build removes
 BUILD_RECORD = BUILD / "build.json"  # this run's build: {"run", "seconds", "output", "failure"}
+BUILD_LOG = BUILD / "build.log"  # the output of the last good build, for GEARLIB_REUSE_BOOK
 
 
 def _build_record() -> dict:
@@ -150,11 +150,10 @@ def _build(run) -> dict:
             f"----- build output -----\n{result.stdout}\n" + "\n".join(logs or ["(no notebook error logs)"])
         )
     else:
-        (BUILD / "build.log").write_text(result.stdout, encoding="utf-8")  # only a good build is kept for GEARLIB_REUSE_BOOK
+        BUILD_LOG.write_text(result.stdout, encoding="utf-8")  # only a good build is kept for GEARLIB_REUSE_BOOK
     record = {"run": run, "seconds": seconds, "output": result.stdout, "failure": failure}
     BUILD.mkdir(exist_ok=True)
     BUILD_RECORD.write_text(json.dumps(record), encoding="utf-8")
-    _BUILDS.append((seconds, result.stdout))
     return record
 
 
@@ -201,7 +200,6 @@ def pytest_collection_modifyitems(config, items):
     items[:] = needs_book[:1] + others + needs_book[1:] + quiet
 
 
-_BUILDS = []  # (seconds, output) of each build, for the summary
 _SESSION_STARTED = [float("inf")]  # time.time() at the session's start
 
 
@@ -220,12 +218,10 @@ def pytest_sessionstart(session):
 
 def pytest_terminal_summary(terminalreporter):
     """Say how long the book build took: it is most of `make test`'s time."""
-    builds = list(_BUILDS)
-    if not builds and BUILD_RECORD.is_file() and BUILD_RECORD.stat().st_mtime >= _SESSION_STARTED[0]:
-        record = _build_record()  # under pytest-xdist a worker built it
-        builds = [(record["seconds"], record["output"])] if record else []
-    for seconds, output in builds:
-        terminalreporter.write_line(f"book build (executes every notebook once): {seconds:.0f} s")
-        for line in output.splitlines():
+    # The record of this session's build, by this process or (under pytest-xdist) a worker; none when it reused one.
+    record = _build_record() if BUILD_RECORD.is_file() and BUILD_RECORD.stat().st_mtime >= _SESSION_STARTED[0] else {}
+    if record:
+        terminalreporter.write_line(f"book build (executes every notebook once): {record['seconds']:.0f} s")
+        for line in record["output"].splitlines():
             if "Executed notebook in" in line:  # myst-nb's "<path>: Executed notebook in N seconds"
                 terminalreporter.write_line("  " + line.strip())
