@@ -75,6 +75,7 @@ FIGURES = {
     "figure_response_contour": lambda i: gp.figure_response_contour(i["sweep"]),
     "figure_parameter_effect": lambda i: gp.figure_parameter_effect({0.05: i["sweep"], 0.1: i["sweep"]}, "mesh damping ratio", "III.8", "effect of damping"),
     "figure_comparison": lambda i: gp.figure_comparison(i["sweep"], i["ratings"]),
+    "figure_load_effect": lambda i: gp.figure_load_effect({500 * 4.4482216152605: i["sweep"], 1000 * 4.4482216152605: i["sweep"]}, (3000, 7000)),
 }
 
 

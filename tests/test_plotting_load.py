@@ -2,7 +2,8 @@
 
 Self-regression of the figure against the sweeps it draws: the plotted points are the maxima of the
 sweeps' mesh loads (§III.3.2, "the maximum dynamic load on the system as a function of the
-transmitted loads for different speeds"), on each branch.
+transmitted loads for different speeds"), on each branch.  Its smallest text is checked with the
+other figures' (tests/test_plotting.py).
 """
 
 import warnings
@@ -14,7 +15,6 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 import pytest  # noqa: E402
-from matplotlib.text import Text  # noqa: E402
 
 import gearlib.plotting as gp  # noqa: E402
 from gearlib.case import load_case  # noqa: E402
@@ -51,8 +51,6 @@ def test_plotted_points_are_the_sweep_maxima(loads):
             else:
                 assert f"{grid_rpm:.0f} rpm, swept down" not in lines
         assert checked_down >= 1  # 5500 rpm lies in the band of two solutions of nasa-baseline
-        figure.canvas.draw()
-        assert min(t.get_fontsize() for t in figure.findobj(Text) if t.get_visible() and t.get_text().strip()) >= gp.FONT_SMALL
     finally:
         plt.close(figure)
 
