@@ -14,6 +14,7 @@ pandas tables through ``to_frame``).
 from __future__ import annotations
 
 import dataclasses
+import math
 import warnings
 from dataclasses import dataclass, field
 
@@ -22,6 +23,8 @@ import pandas as pd
 
 from .dynamics import RETRY_SETTLING_PERIODS, ConvergenceWarning, GearSystem, _one_blas_thread, linear_steady_states, steady_state
 from .dynamics.periodic import _substep_steady_state
+from .dynamics.contact import X
+from .dynamics.system import _scale, _static_state
 
 PARAMETERS = (
     "transmitted_load",
@@ -117,6 +120,14 @@ class SweepResult:
         which.
     up, down : SweepResult or None
         The two branches of a ``"both"`` sweep, on the same speeds.
+    others : tuple of SweepResult
+        Further branches of a ``"both"`` sweep that neither continuation
+        reaches, found from seeded starts (:func:`seed_states`) and followed
+        both ways: each on the speeds where it exists apart from the up and
+        down branches (ascending), ``direction="seeded"``.  The envelope
+        takes them into account.
+    envelope_branch : ndarray of str or None
+        For a ``"both"`` sweep, :attr:`branch` as the envelope was formed.
     initial_state : ndarray, shape (s, 7), or None
         Each speed's periodic state ``[y, y', 1]`` at the start of a mesh
         period (:attr:`DynamicResponse.initial_state`): a start for a
@@ -139,6 +150,8 @@ class SweepResult:
     up: SweepResult | None = field(default=None, repr=False)
     down: SweepResult | None = field(default=None, repr=False)
     initial_state: np.ndarray | None = field(default=None, repr=False)
+    others: tuple = field(default=(), repr=False)
+    envelope_branch: np.ndarray | None = field(default=None, repr=False)
 
     @property
     def dynamic_factor_up(self) -> np.ndarray | None:
@@ -153,8 +166,10 @@ class SweepResult:
     @property
     def branch(self) -> np.ndarray:
         """Which branch each speed's row comes from: "up" or "down" where two solutions coexist
-        (or only one branch is periodic), "both" where both find the one solution; for a
-        one-direction sweep, its direction."""
+        (or only one branch is periodic), "both" where both find the one solution, "seeded" where
+        the row is one of :attr:`others`; for a one-direction sweep, its direction."""
+        if self.envelope_branch is not None:
+            return self.envelope_branch
         if self.up is None or self.down is None:
             return np.full(self.speed_rpm.size, self.direction)
         periodic_up, periodic_down = self.up.converged & self.up.stable, self.down.converged & self.down.stable
@@ -176,7 +191,15 @@ class SweepResult:
     @property
     def coexistence(self) -> np.ndarray:
         """Speeds where two different periodic solutions coexist: both branches converged and
-        stable, their dynamic factors more than :data:`COEXISTENCE_TOLERANCE` apart (relative)."""
+        stable, their dynamic factors more than :data:`COEXISTENCE_TOLERANCE` apart (relative);
+        or a seeded branch (:attr:`others`) holds a stable solution there."""
+        coexisting = self._up_down_coexistence()
+        for other in self.others:
+            coexisting = coexisting | (np.isin(self.speed_rpm, other.speed_rpm[other.converged & other.stable]))
+        return coexisting
+
+    def _up_down_coexistence(self) -> np.ndarray:
+        """:attr:`coexistence` of the two continuations alone."""
         if self.up is None or self.down is None:
             return np.zeros(self.speed_rpm.size, dtype=bool)
         up, down = self.up, self.down
@@ -209,7 +232,7 @@ class SweepResult:
         if self.up is None or self.down is None:
             return []
         order = np.argsort(self.speed_rpm, kind="stable")
-        both, speed = self.coexistence[order], self.speed_rpm[order]
+        both, speed = self._up_down_coexistence()[order], self.speed_rpm[order]
         up, down = self.up.dynamic_factor[order], self.down.dynamic_factor[order]
         jumps = []
         for k in range(speed.size - 1):
@@ -270,8 +293,10 @@ class SweepResult:
         ``dynamic_factor`` is the envelope of the branches swept (the design
         value); ``dynamic_factor_up`` and ``dynamic_factor_down`` are the
         branches (null where not swept), ``jumps`` and
-        ``coexistence_bands_rpm`` where they differ.  Each peak says which
-        branch it lies on.
+        ``coexistence_bands_rpm`` where they differ; ``branch`` says which
+        branch each speed's envelope value comes from and
+        ``seeded_branches`` holds the branches found from seeded starts.
+        Each peak says which branch it lies on.
         """
         def listed(values):
             return None if values is None else np.asarray(values).tolist()
@@ -289,6 +314,9 @@ class SweepResult:
             "jumps": [{"speed_rpm": j.speed_rpm, "bracket_rpm": list(j.bracket_rpm), "direction": j.direction,
                        "dynamic_factor_before": j.dynamic_factor_before, "dynamic_factor_after": j.dynamic_factor_after} for j in self.jumps],
             "peaks": [{"speed_rpm": p.speed_rpm, "dynamic_factor": p.dynamic_factor, "kind": p.kind, "branch": self.branch_of(p)} for p in self.peaks],
+            "branch": np.asarray(self.branch).tolist(),
+            "seeded_branches": [{"speed_rpm": o.speed_rpm.tolist(), "dynamic_factor": o.dynamic_factor.tolist(), "stable": o.stable.tolist()}
+                                for o in self.others],
         }
 
 
@@ -470,7 +498,7 @@ def _stages(system, speeds, direction, progress, label, solver_options):
         from tqdm.auto import tqdm
 
         bar = tqdm(total=speeds.size * (2 if direction == "both" else 1), desc=label or "speed sweep", unit="speed", leave=False)
-    branches = {}
+    branches, by_index = {}, {}
     first = None  # the first branch's (responses by speed index, continued flags by speed index)
     try:
         for name in ("up", "down") if direction == "both" else (direction,):
@@ -485,17 +513,35 @@ def _stages(system, speeds, direction, progress, label, solver_options):
                     yield _sweep_result(responses, label, name, complete=False)
                     return
                 break  # the second branch, cut short: the first alone
-            branches[name] = _sweep_result([responses[k] for k in np.argsort(orders[name])], label, name)
+            by_index[name] = [responses[k] for k in np.argsort(orders[name])]
+            branches[name] = _sweep_result(by_index[name], label, name)
             if direction == "both" and name == "up":
                 yield branches[name]
+        if len(branches) == 2:
+            yield _envelope(branches["up"], branches["down"], label)  # the two continuations; then the seeded search
+            known = [[r for r in (by_index["up"][i], by_index["down"][i]) if r.periodic] for i in range(speeds.size)]
+            try:
+                with warnings.catch_warnings(), _one_blas_thread():
+                    warnings.simplefilter("ignore", ConvergenceWarning)
+                    seeded = _seeded_branches(system, speeds, known, solver_options)
+            except ValueError as exc:
+                if not label or type(exc) is not ValueError:
+                    raise
+                raise ValueError(f"{label}: {exc}") from exc
+            except KeyboardInterrupt:
+                return  # the two-way result without the seeded search was the last yielded
+            others = []
+            for branch in seeded:
+                indices = sorted(branch, key=lambda i: speeds[i])
+                others.append((np.array(indices), _sweep_result([branch[i] for i in indices], label, "seeded")))
+            if others:
+                yield _envelope(branches["up"], branches["down"], label, others)
     finally:
         if bar is not None:
             bar.close()
     if len(branches) == 1:
         only = next(iter(branches.values()))
         yield only if direction != "both" else dataclasses.replace(only, complete=False)
-        return
-    yield _envelope(branches["up"], branches["down"], label)
 
 
 def _branch(system, speeds, order, linear, solver_options, label, bar, first=None, linear_tried=True) -> tuple[list, list, bool]:
@@ -520,6 +566,7 @@ def _branch(system, speeds, order, linear, solver_options, label, bar, first=Non
     hold (then it is not tried again), otherwise speeds it was not tried at.
     """
     responses, continued = [], []
+    trail, step = [], None  # the branch's last orbits (continuation steps included) and its step size [rpm]
     try:
         with warnings.catch_warnings(), _one_blas_thread():
             warnings.simplefilter("ignore", ConvergenceWarning)  # reported in the result instead
@@ -528,29 +575,29 @@ def _branch(system, speeds, order, linear, solver_options, label, bar, first=Non
                 if first is not None and k > 0 and first.followed_back(order[k - 1], i, responses[-1]):
                     responses.append(first.responses[i])
                     continued.append(True)
+                    trail = [responses[-2], responses[-1]] if len(responses) > 1 else [responses[-1]]
                     if bar is not None:
                         bar.update()
                     continue
-                start = _predicted_start(responses, rpm)
-                if start is None and linear[i] is None and responses:
-                    start = responses[-1].initial_state  # the teeth begin to separate here: continue from the last orbit
                 stepped = True
                 try:
-                    if start is None and linear[i] is not None:
-                        response = linear[i]
+                    if linear[i] is not None and (not responses or not responses[-1].separated):
+                        response = linear[i]  # in contact here and at the speed before: one linear solve
+                    elif not responses:
+                        response = _solved(system, rpm, None, linear_tried, solver_options)
                     else:
-                        response = _solved(system, rpm, start, linear_tried, solver_options)
-                        if not response.periodic and start is not None:
-                            smaller = _in_smaller_steps(system, responses[-1], rpm, solver_options)
-                            stepped = smaller is not None
-                            response = smaller or _retried(system, rpm, start, linear[i], response, solver_options,
-                                                           settle_again=not responses[-1].separated, linear_tried=linear_tried)
+                        response, trail, step = _continued(system, trail, rpm, step, solver_options)
+                        if response is None:  # the branch ends (a fold) before rpm: the gears jump
+                            stepped = False
+                            response = _jumped(system, trail[-1], rpm, linear[i], linear_tried, solver_options)
                 except ValueError as exc:
                     if not label or type(exc) is not ValueError:  # keep subclasses (CaseError) as they are
                         raise
                     raise ValueError(f"{label}: {exc}") from exc
-                continued.append(bool(responses) and stepped and (start is not None or not responses[-1].separated))
+                continued.append(bool(responses) and stepped)
                 responses.append(response)
+                if not stepped or not trail or trail[-1] is not response:
+                    trail = [response]  # a new piece of branch starts here
                 if bar is not None:
                     bar.update()
     except KeyboardInterrupt:
@@ -694,32 +741,208 @@ def _predicted_start(responses: list, rpm: float) -> np.ndarray | None:
     return last.initial_state + step * (last.initial_state - before.initial_state)
 
 
-CONTINUATION_REFINEMENTS = 2
-"""Where a continuation step fails, it is retried in 2, then 4 smaller steps (halving
-:data:`CONTINUATION_REFINEMENTS` times) before the branch is taken to end there. [-]"""
+CONTINUATION_DISTANCE = 0.5
+"""Largest distance between a continuation step's predicted start and the orbit it converges to, in
+the convergence scales of the state (the static deflection, and that times the mesh frequency):
+beyond it the step has left the branch it follows (Newton found another orbit), and it is retried
+shorter.  Along a branch the secant predictor misses by 0.005-0.08 at steps of 100 rpm on the
+report's system; a jump to another orbit misses by 5 to 15. [-]"""
+CONTINUATION_TARGET = 0.05
+"""The predictor's miss that the step size aims at: after each step the next is scaled by
+``sqrt(CONTINUATION_TARGET / miss)``, within 1/2 and 2. [-]"""
+MIN_CONTINUATION_STEP = 1e-3
+"""Smallest continuation step, as a fraction of the speed: where a step this short still fails,
+the branch ends there (a fold of the response curve, located to this fraction), and the sweep
+jumps. [-]"""
+MAX_CONTINUATION_STEPS = 400
+"""Most steps one continuation between two reported speeds may take (a bound on the work). [-]"""
 
 
-def _in_smaller_steps(system, last, rpm, solver_options):
-    """The branch continued from ``last`` to ``rpm`` in smaller speed steps, or None where it does not get there.
+def _miss(system, response, start) -> float:
+    """Distance of ``response``'s orbit from the predicted ``start``, in the state's convergence scales. [-]"""
+    return float(np.max(np.abs(response.initial_state[:6] - start[:6]) / _scale(system, response.speed_rpm)))
 
-    A step can fail on a branch that goes on (a sharp turn of the orbit, a
-    new contact event), and smaller steps then follow it; at the branch's
-    true end (a fold) every step size fails, and the caller jumps.
+
+def _secant(trail: list, rpm: float) -> np.ndarray:
+    """The orbit's state at ``rpm`` extrapolated linearly in speed from the branch's last two (the last alone after one)."""
+    last = trail[-1]
+    if len(trail) < 2 or trail[-2].speed_rpm == last.speed_rpm:
+        return last.initial_state
+    before = trail[-2]
+    ratio = (rpm - last.speed_rpm) / (last.speed_rpm - before.speed_rpm)
+    if not 0.0 < ratio <= 4.0:
+        return last.initial_state
+    return last.initial_state + ratio * (last.initial_state - before.initial_state)
+
+
+def _continued(system, trail: list, rpm: float, step, solver_options):
+    """The branch followed from ``trail[-1]`` to ``rpm`` in steps of its own size: ``(response, trail, step)``.
+
+    The steps are not the sweep's: each is sized from how well the last was
+    predicted (:data:`CONTINUATION_TARGET`), so a coarse grid follows a
+    branch as a fine one does.  A step is accepted where Newton, started on
+    the secant prediction from the branch's last two orbits, converges to a
+    stable orbit within :data:`CONTINUATION_DISTANCE` of it; otherwise it is
+    halved.  Where even :data:`MIN_CONTINUATION_STEP` fails the branch has
+    ended (a fold): the response is None, ``trail[-1]`` the last orbit on it.
+    ``step`` is the step size to try first [rpm], None for the whole way.
     """
-    if not last.separated:
-        return None
-    for level in range(1, CONTINUATION_REFINEMENTS + 1):
-        parts = 2**level
-        states = [last]
-        for step in range(1, parts + 1):
-            speed = last.speed_rpm + (rpm - last.speed_rpm) * step / parts
-            response = steady_state(system, speed, initial_state=_predicted_start(states, speed), **solver_options)
-            if not response.periodic:
-                break
-            states.append(response)
-        else:
-            return states[-1]
-    return None
+    last = trail[-1]
+    total = rpm - last.speed_rpm
+    if total == 0.0:
+        return last, trail, step
+    direction = math.copysign(1.0, total)
+    size = abs(total) if step is None else min(abs(total), step)
+    for _ in range(MAX_CONTINUATION_STEPS):
+        here = trail[-1].speed_rpm
+        remaining = abs(rpm - here)
+        size = min(size, remaining)
+        if remaining - size < 0.25 * size:  # no sliver of a step at the end
+            size = remaining
+        speed = rpm if size == remaining else here + direction * size
+        start = _secant(trail, speed)
+        response = steady_state(system, speed, initial_state=start, **solver_options)
+        miss = _miss(system, response, start) if response.periodic else math.inf
+        if miss <= CONTINUATION_DISTANCE:
+            trail = [trail[-1], response]
+            size *= min(2.0, max(0.5, math.sqrt(CONTINUATION_TARGET / max(miss, 1e-12))))
+            if speed == rpm:
+                return response, trail, size
+            continue
+        size *= 0.5
+        if size < MIN_CONTINUATION_STEP * here:
+            return None, trail, None
+    return None, trail, None
+
+
+SEED_SPACING = 1.15
+"""Ratio of neighbouring seed speeds: a sweep starts the period map from :func:`seed_states` at the
+grid speeds nearest ``SEED_SPACING**k`` rpm (every 15 % of speed) and at both ends of its range, looking for branches its
+two continuations do not reach. [-]"""
+SEED_AMPLITUDES = (3.0, 6.0)
+"""Amplitudes of the seeded mesh oscillations, in static deflections (dynamic factors of about 4 and 7). [-]"""
+SEED_SCREEN_PERIODS = 12
+"""Mesh periods a seeded start is advanced before it is compared with the orbits known at its speed:
+a start within :data:`SEED_SETTLED_DISTANCE` of one of them by then is on its way there. [-]"""
+SEED_SETTLED_DISTANCE = 0.05
+"""See :data:`SEED_SCREEN_PERIODS`; in the state's convergence scales. [-]"""
+SAME_ORBIT_DISTANCE = 1e-3
+"""Two periodic orbits at one speed whose states at the start of a mesh period are closer than this
+(in the state's convergence scales) are the same orbit: the solver finds an orbit to about 1e-8. [-]"""
+
+
+def seed_states(system: GearSystem, speed_rpm: float) -> list:
+    """The starts from which a sweep looks for more periodic solutions at one speed: ``[(state, name), ...]``.
+
+    Large oscillations of the mesh mode about the static state, of
+    :data:`SEED_AMPLITUDES` static deflections: fully loaded (``x`` at its
+    largest, at rest), which swings into free flight half a mesh-mode
+    period later; in free flight (the teeth apart by the largest amplitude
+    less one static deflection, at rest); and the back flanks pressed as far
+    as the largest amplitude beyond the backlash (back-side contact).  The
+    shaft twists start at their static values, so that mainly the mesh mode
+    moves.  (Seeds moving at the static deflection, opening or closing,
+    found no branch that these miss on the presets at mesh damping ratios
+    0.02, 0.05 and 0.1, and cost a third more.)
+    """
+    static = _static_state(system)
+    x_static = static[X]
+    states = []
+    for amplitude in SEED_AMPLITUDES:
+        z = static.copy()
+        z[X] = x_static * (1.0 + amplitude)
+        states.append((z, f"loaded, {amplitude:g} static deflections"))
+    largest = max(SEED_AMPLITUDES)
+    z = static.copy()
+    z[X] = x_static * (1.0 - largest)
+    states.append((z, f"free flight, {largest:g} static deflections"))
+    z = static.copy()
+    z[X] = -system.backlash - largest * x_static
+    states.append((z, "back-side contact"))
+    return states
+
+
+def _seed_indices(speeds: np.ndarray) -> np.ndarray:
+    """Indices of the grid speeds nearest the seed lattice ``SEED_SPACING**k`` rpm within the range, and of its ends, each once.
+
+    The lattice is fixed in absolute speed, so that a sub-range's seeds are
+    the full range's within it (plus its ends): the search does not depend
+    on where the range starts.
+    """
+    low, high = float(speeds.min()), float(speeds.max())
+    first, last = math.ceil(math.log(low) / math.log(SEED_SPACING)), math.floor(math.log(high) / math.log(SEED_SPACING))
+    lattice = np.concatenate([[low], SEED_SPACING ** np.arange(first, last + 1, dtype=float), [high]])
+    return np.unique([int(np.argmin(np.abs(speeds - rpm))) for rpm in lattice])
+
+
+def _state_distance(system, a: np.ndarray, b: np.ndarray, rpm: float) -> float:
+    return float(np.max(np.abs(a[:6] - b[:6]) / _scale(system, rpm)))
+
+
+def _seeded_branches(system, speeds, known: list, solver_options, label="") -> list:
+    """Branches that the two continuations of a sweep do not reach, found from seeded starts.
+
+    ``known[i]`` lists the periodic responses known at ``speeds[i]`` (the up
+    and down branches'); it is extended with each new branch's.  At the seed
+    speeds (:func:`_seed_indices`) each of :func:`seed_states` is advanced
+    :data:`SEED_SCREEN_PERIODS` periods; one that is not then settling onto
+    a known orbit is solved (Newton on the period map), and a stable orbit
+    that is new is followed both ways over the sweep's speeds
+    (:func:`_continued`), until its branch ends or joins a known one.
+    Returns one ``{index: response}`` per new branch.
+    """
+    from .dynamics.periodic import settled_states
+
+    ascending = np.argsort(speeds, kind="stable")
+    rank = np.empty_like(ascending)
+    rank[ascending] = np.arange(speeds.size)
+    branches = []
+
+    def is_known(state, i, distance=SAME_ORBIT_DISTANCE):
+        return any(_state_distance(system, state, other.initial_state, speeds[i]) < distance for other in known[i])
+
+    for i in _seed_indices(speeds):
+        rpm = float(speeds[i])
+        starts = [state for state, _name in seed_states(system, rpm)]
+        for screened in settled_states(system, rpm, starts, SEED_SCREEN_PERIODS, orbits=[r.initial_state for r in known[i]],
+                                       distance=SEED_SETTLED_DISTANCE):
+            if screened is None or is_known(screened, i, SEED_SETTLED_DISTANCE):
+                continue
+            found = steady_state(system, rpm, initial_state=screened, **{"settling_periods": 0, **solver_options})
+            if not found.periodic or is_known(found.initial_state, i):
+                continue
+            branch = {int(i): found}
+            known[i].append(found)
+            for step_direction in (1, -1):
+                trail, step = [found], None
+                k = rank[i] + step_direction
+                while 0 <= k < speeds.size:
+                    j = int(ascending[k])
+                    response, trail, step = _continued(system, trail, float(speeds[j]), step, solver_options)
+                    if response is None or is_known(response.initial_state, j):
+                        break  # the branch ends (a fold), or it joins one already known from here on
+                    branch[j] = response
+                    known[j].append(response)
+                    k += step_direction
+            branches.append(branch)
+    return branches
+
+
+def _jumped(system, last, rpm, linear, linear_tried, solver_options):
+    """Where the gears go at ``rpm`` when the branch of ``last`` has ended before it (a jump).
+
+    The last orbit's state, settled for :data:`RETRY_SETTLING_PERIODS` mesh
+    periods at the new speed and then Newton: the motion the gears take when
+    the orbit they were on disappears.  Where that finds no periodic
+    solution, the solution from the static state (the batched linear solve's
+    where it holds).
+    """
+    options = {"settling_periods": RETRY_SETTLING_PERIODS, **solver_options}
+    settled = steady_state(system, rpm, initial_state=last.initial_state, **options)
+    if settled.periodic:
+        return settled
+    fresh = linear if linear is not None else _solved(system, rpm, None, linear_tried, solver_options)
+    return fresh if fresh.periodic or not settled.converged else settled
 
 
 def _solved(system, rpm, start, linear_tried, solver_options):
@@ -779,12 +1002,34 @@ def _takes_down(up: SweepResult, down: SweepResult) -> np.ndarray:
     return np.where(periodic_up == periodic_down, down.dynamic_factor > up.dynamic_factor, periodic_down)
 
 
-def _envelope(up: SweepResult, down: SweepResult, label: str) -> SweepResult:
+def _envelope(up: SweepResult, down: SweepResult, label: str, others=()) -> SweepResult:
     """The two-way result: at each speed the row of the periodic branch with the larger dynamic factor.
 
     Where neither branch is periodic (converged and stable) both compete;
-    the ``stable`` and ``converged`` flags then say so.
+    the ``stable`` and ``converged`` flags then say so.  ``others`` are
+    ``(indices, SweepResult)`` of seeded branches on some of the speeds;
+    where one of them is periodic and above the row so far, it is taken.
     """
+    result = _two_way(up, down, label)
+    if not others:
+        return result
+    rows = {name: getattr(result, name).copy() for name in ("dynamic_factor", "dynamic_load", "tooth_load", "separation", "converged",
+                                                           "stable", "initial_state") if getattr(result, name) is not None}
+    branch = np.array(result.branch, dtype=object)
+    for indices, other in others:
+        for k, i in enumerate(indices):
+            if not (other.converged[k] and other.stable[k]):
+                continue
+            if rows["converged"][i] and rows["stable"][i] and rows["dynamic_factor"][i] >= other.dynamic_factor[k]:
+                continue
+            for name, values in rows.items():
+                values[i] = getattr(other, name)[k]
+            branch[i] = "seeded"
+    return dataclasses.replace(result, **rows, others=tuple(other for _, other in others), envelope_branch=branch.astype(str))
+
+
+def _two_way(up: SweepResult, down: SweepResult, label: str) -> SweepResult:
+    """:func:`_envelope` of the two continuations alone."""
     take_down = _takes_down(up, down)
     def pick(a, b):
         if a is None or b is None:

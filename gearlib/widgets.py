@@ -1496,7 +1496,7 @@ class SweepingExplorer(Explorer):
 
     may_be_slow = True
     memo_size = 12
-    refine_status = "sweeping down for the other branch&hellip;"
+    refine_status = "sweeping down, then looking for other branches&hellip;"
 
     def _init_sweeps(self, points: int) -> None:
         from .study import speed_sweep, sweep_stages
@@ -1529,7 +1529,8 @@ class SweepingExplorer(Explorer):
 
     def _staged_sweep(self, key: tuple, make_system, speeds: np.ndarray, label: str):
         """``(sweep, rest)``: the remembered two-way sweep and None, or the branch swept up and a
-        callable that solves the branch swept down onto it (the two-way sweep, then remembered)."""
+        callable that solves the rest: the branch swept down onto it and the seeded search for
+        further branches (the complete two-way sweep, then remembered)."""
         memo_key = self._memo_key(key, speeds)
         if memo_key in self.sweeps:
             return self._sweep(key, make_system, speeds, label), None
@@ -1540,7 +1541,8 @@ class SweepingExplorer(Explorer):
 
         def rest():
             start = time.perf_counter()
-            both = next(stages)
+            for both in stages:  # the branch swept down, then the seeded search for more branches
+                pass
             if first in self.solver_calls:  # one sweep, solved in two parts
                 self.solver_calls.remove(first)
             self._solved(label, speeds, start - first.seconds)

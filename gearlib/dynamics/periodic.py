@@ -363,3 +363,77 @@ def _report_iteration(system, props, m, initial_state, max_iterations):
             return z_end, iteration, True
         z = 0.5 * (z + z_end)
     return z, max_iterations, False
+
+
+
+def settled_states(system: GearSystem, speed_rpm: float, states, periods: int, *, orbits=(), distance: float = 0.0) -> list:
+    """Each state after ``periods`` mesh periods of plain time stepping: the period map iterated.
+
+    What the gears do from given states, without looking for a periodic
+    orbit.  With ``orbits`` (states of periodic orbits known at this speed),
+    a state that comes within ``distance`` of one of them (the largest
+    difference in the convergence scales of the state: the static
+    deflection, and that times the mesh frequency) is on its way there and
+    is not advanced further: its entry is None.
+    :func:`gearlib.study.speed_sweep` screens its seeded starts so.
+
+    Parameters
+    ----------
+    system : GearSystem
+    speed_rpm : float
+        Pinion speed, ``> 0``. [rpm]
+    states : sequence of array_like
+        Each ``[y, y', 1]`` (7 values) at the start of a mesh period [m, m/s, -].
+    periods : int
+        Mesh periods to advance, ``>= 0``.
+    orbits : sequence of array_like
+        States of known orbits at the start of a mesh period [m, m/s, -].
+    distance : float
+        Distance from a known orbit at which a state stops, ``>= 0``. [-]
+
+    Returns
+    -------
+    list of (ndarray, shape (7,)) or None
+
+    Raises
+    ------
+    ValueError
+        For a state that is not 7 finite values, a bad ``periods`` or
+        ``distance``, more work than :data:`MAX_SUBSTEP_EVALUATIONS` in all,
+        or a state that does not stay finite.
+    """
+    starts = [np.array(state, dtype=float) for state in states]
+    for state, z in zip(states, starts):
+        if z.shape != (7,) or not np.all(np.isfinite(z)):
+            raise ValueError(f"each state must be 7 finite values (a DynamicResponse.initial_state); got {state!r}")
+    if isinstance(periods, bool) or not isinstance(periods, (int, np.integer)) or periods < 0:
+        raise ValueError(f"periods must be a whole number >= 0; got {periods!r}")
+    if not (math.isfinite(distance) and distance >= 0):
+        raise ValueError(f"distance must be finite and >= 0; got {distance!r}")
+    m = system.substeps(speed_rpm)
+    load_scale = _load_scale(system)
+    solved = system
+    if load_scale != 1.0:
+        solved = dataclasses.replace(system, transmitted_load=system.transmitted_load / load_scale, backlash=system.backlash / load_scale,
+                                     mesh=system.mesh.scaled(1.0 / load_scale))
+    targets = [np.array(orbit, dtype=float)[:6] / load_scale for orbit in orbits]
+    scale = _scale(solved, speed_rpm)
+    props = _Propagators(solved, system.mesh_period(speed_rpm) / (system.mesh.intervals * m), budget=dynamics.MAX_SUBSTEP_EVALUATIONS)
+    ends = []
+    try:
+        with _one_blas_thread(), np.errstate(over="ignore", invalid="ignore"):
+            for z in starts:
+                z[:6] /= load_scale
+                for _ in range(int(periods)):
+                    z, _, _ = _period_raw(solved, props, z, m, jacobian=False)
+                    if any(np.max(np.abs(z[:6] - target) / scale) < distance for target in targets):
+                        z = None
+                        break
+                if z is not None:
+                    _require_finite(system, speed_rpm, "the state", z)
+                    z[:6] *= load_scale
+                ends.append(z)
+    except _WorkCapReached:
+        raise ValueError(f"at {speed_rpm:.4g} rpm {len(starts)} x {periods} mesh periods of {system.mesh.intervals} intervals x {m} substeps "
+                         f"are more than {dynamics.MAX_SUBSTEP_EVALUATIONS:.3g} substeps (gearlib.dynamics.MAX_SUBSTEP_EVALUATIONS)") from None
+    return ends
