@@ -819,8 +819,11 @@ SEED_SPACING = 1.15
 """Ratio of neighbouring seed speeds: a sweep starts the period map from :func:`seed_states` at the
 grid speeds nearest ``SEED_SPACING**k`` rpm (every 15 % of speed) and at both ends of its range, looking for branches its
 two continuations do not reach. [-]"""
-SEED_AMPLITUDES = (3.0, 6.0)
-"""Amplitudes of the seeded mesh oscillations, in static deflections (dynamic factors of about 4 and 7). [-]"""
+SEED_AMPLITUDES = (3.0, 6.0, 12.0, 24.0)
+"""Amplitudes of the seeded mesh oscillations, in static deflections (dynamic factors of about 4 to 25):
+a branch's orbits are reached from a start of about their own amplitude. [-]"""
+SEED_FLIGHT_AMPLITUDE = 6.0
+"""Amplitude of the free-flight and back-side seeds, in static deflections. [-]"""
 SEED_SCREEN_PERIODS = 12
 """Mesh periods a seeded start is advanced before it is compared with the orbits known at its speed:
 a start within :data:`SEED_SETTLED_DISTANCE` of one of them by then is on its way there. [-]"""
@@ -837,13 +840,14 @@ def seed_states(system: GearSystem, speed_rpm: float) -> list:
     Large oscillations of the mesh mode about the static state, of
     :data:`SEED_AMPLITUDES` static deflections: fully loaded (``x`` at its
     largest, at rest), which swings into free flight half a mesh-mode
-    period later; in free flight (the teeth apart by the largest amplitude
-    less one static deflection, at rest); and the back flanks pressed as far
-    as the largest amplitude beyond the backlash (back-side contact).  The
+    period later; in free flight (the teeth apart by
+    :data:`SEED_FLIGHT_AMPLITUDE` less one static deflection, at rest); and
+    the back flanks pressed that far beyond the backlash (back-side
+    contact).  The
     shaft twists start at their static values, so that mainly the mesh mode
     moves.  (Seeds moving at the static deflection, opening or closing,
     found no branch that these miss on the presets at mesh damping ratios
-    0.02, 0.05 and 0.1, and cost a third more.)
+    0.02, 0.05 and 0.1.)
     """
     static = _static_state(system)
     x_static = static[X]
@@ -852,12 +856,11 @@ def seed_states(system: GearSystem, speed_rpm: float) -> list:
         z = static.copy()
         z[X] = x_static * (1.0 + amplitude)
         states.append((z, f"loaded, {amplitude:g} static deflections"))
-    largest = max(SEED_AMPLITUDES)
     z = static.copy()
-    z[X] = x_static * (1.0 - largest)
-    states.append((z, f"free flight, {largest:g} static deflections"))
+    z[X] = x_static * (1.0 - SEED_FLIGHT_AMPLITUDE)
+    states.append((z, f"free flight, {SEED_FLIGHT_AMPLITUDE:g} static deflections"))
     z = static.copy()
-    z[X] = -system.backlash - largest * x_static
+    z[X] = -system.backlash - SEED_FLIGHT_AMPLITUDE * x_static
     states.append((z, "back-side contact"))
     return states
 
