@@ -262,14 +262,17 @@ class Case:
         ``(location, text, SI value, SI unit)`` of every value the file gave
         with its own unit, so the summary can show how each was read.
     mesh_stiffness : float or None
-        ``[mesh] stiffness``: the system's mean mesh stiffness (Eq. II.41).
+        ``[mesh] stiffness``: the system's mean mesh stiffness (Eq. II.41),
+        every pair in mesh summed whether it touches or not
+        (:attr:`gearlib.mesh.MeshCycle.mean_mesh_stiffness`, the mean of the
+        dynamics' curve), with or without profile modifications.
         gearlib's computed curve keeps its shape and is multiplied by one
         factor, :attr:`stiffness_scale` ``= mesh_stiffness /``
         :attr:`computed_mean_mesh_stiffness`, for the dynamics, the modal
-        analysis and the study; it holds whatever else changes (load,
-        damping, shafts, inertias, backlash).  :func:`gearlib.study.vary`
-        says how the study's tooth stiffness scale and diametral pitch treat
-        it.  None: the computed curve as it is. [N/m]
+        analysis, the mesh damping and the study; it holds whatever else
+        changes (load, damping, shafts, inertias, backlash, modifications).
+        :func:`gearlib.study.vary` says how the study's tooth stiffness scale
+        and diametral pitch treat it.  None: the computed curve as it is. [N/m]
     pinion_modification, gear_modification : ProfileModification or None
         ``[pinion.modification]`` and ``[gear.modification]``: each gear's
         profile modification (:mod:`gearlib.modification`); None for a
@@ -333,7 +336,11 @@ class Case:
 
     @functools.cached_property
     def computed_mean_mesh_stiffness(self) -> float:
-        """Mean of gearlib's computed mesh stiffness curve for the case's gears and load (Eq. II.41). [N/m]"""
+        """Mean of gearlib's computed mesh stiffness for the case's gears, load and modifications (Eq. II.41). [N/m]
+
+        :attr:`gearlib.mesh.MeshCycle.mean_mesh_stiffness` of the unscaled
+        cycle: every pair in mesh, the mean the dynamics use.
+        """
         from .mesh import mesh_cycle
 
         return mesh_cycle(self.pair, self.transmitted_load, **self.model_options).mean_mesh_stiffness
@@ -1173,6 +1180,8 @@ def format_summary(case: Case, sweep: bool = True) -> str:
     cycle = case.mesh_cycle()
     k = cycle.mesh_stiffness
     contact, kinds = cycle.pairs_in_contact, {1: "single", 2: "double", 3: "triple"}
+    let_go = not np.array_equal(cycle.loaded, cycle.in_mesh)  # a pair in mesh that the static load does not close
+    static = " (static: the loaded pairs)" if let_go else ""
     stiff_unit, stiff_scale = ("lbf/in", 0.0254 / 4.4482216152605) if inch else ("N/m", 1.0)
     load_text = f"{case.transmitted_load / 4.4482216152605:.1f} lbf" if inch else f"{case.transmitted_load:.1f} N"
     lines += [
@@ -1192,12 +1201,14 @@ def format_summary(case: Case, sweep: bool = True) -> str:
     lines += [
         "",
         f"mesh stiffness over one cycle ({k.size} positions, transmitted load {load_text}):",
-        f"  {'mean (Eq. II.41)':26s}{cycle.mean_mesh_stiffness * stiff_scale:.5g} {stiff_unit}",
+        f"  {'mean (Eq. II.41)':26s}{cycle.mean_mesh_stiffness * stiff_scale:.5g} {stiff_unit}"
+        + (f" (every pair in mesh, as in the dynamics; the statically loaded pairs only: "
+           f"{cycle.loaded_mean_mesh_stiffness * stiff_scale:.5g} {stiff_unit})" if let_go else ""),
         *([f"  {'[mesh] stiffness scale':26s}x {cycle.stiffness_scale:.5f}: gearlib's computed mean "
            f"{cycle.computed_mean_mesh_stiffness * stiff_scale:.5g} {stiff_unit} scaled to the given "
            f"{cycle.mean_mesh_stiffness * stiff_scale:.5g} {stiff_unit} (same shape)"] if case.mesh_stiffness is not None else []),
-        f"  {f'maximum ({kinds[contact[np.argmax(k)]]} contact)':26s}{k.max() * stiff_scale:.5g} {stiff_unit}",
-        f"  {f'minimum ({kinds[contact[np.argmin(k)]]} contact)':26s}{k.min() * stiff_scale:.5g} {stiff_unit}",
+        f"  {f'maximum ({kinds[contact[np.argmax(k)]]} contact)':26s}{k.max() * stiff_scale:.5g} {stiff_unit}{static}",
+        f"  {f'minimum ({kinds[contact[np.argmin(k)]]} contact)':26s}{k.min() * stiff_scale:.5g} {stiff_unit}{static}",
         f"  {'static transmission error':26s}{micro(cycle.transmission_error.min())} to {micro(cycle.transmission_error.max())}"
         f" (peak to peak {micro(cycle.transmission_error_peak_to_peak)}, loaded, static)",
     ]

@@ -144,6 +144,48 @@ def static_load_sharing(pair_stiffness, pair_separation, in_mesh, total_load):
     return load, delta + closest
 
 
+def in_mesh_pair_stiffness(pair_stiffness, in_mesh) -> np.ndarray:
+    """Each pair's stiffness where it is in mesh, touching or not, zero elsewhere, shape (P, n). [N/m]
+
+    These are the pairs the dynamic model holds: its per-pair contact law
+    decides at each instant which of them touch
+    (:meth:`gearlib.dynamics.MeshStiffnessCurve.from_cycle`).  Their sum is the
+    mesh stiffness with every pair in mesh touching, and its mean over the
+    cycle (Eq. II.41, :func:`mean_mesh_stiffness`) is the mean the dynamics,
+    the modal analysis (§III.2) and the mesh damping (Eq. III.13) use.  With
+    perfect involutes every pair in mesh carries load, and this is the
+    loaded pairs' stiffness.
+
+    Parameters
+    ----------
+    pair_stiffness : array_like, shape (P, n)
+        Stiffness ``k_i`` of each pair. [N/m]
+    in_mesh : array_like of bool, shape (P, n)
+        Which pairs are on the path of contact.
+    """
+    return np.where(in_mesh, pair_stiffness, 0.0)
+
+
+def mean_mesh_stiffness(pair_stiffness, in_mesh) -> float:
+    """Mean mesh stiffness over the cycle positions, every pair in mesh summed (Eq. II.41). [N/m]
+
+    The one definition of the mean: :attr:`MeshCycle.mean_mesh_stiffness`,
+    the mean a case's ``[mesh] stiffness`` scales to
+    (:attr:`gearlib.case.Case.stiffness_scale`), and the mean of the dynamics'
+    curve, :attr:`gearlib.dynamics.MeshStiffnessCurve.mean`, are all this.
+    The report's Eq. (II.41) averages the pair stiffnesses over the mesh
+    positions of true involutes (§III.1), where every pair in mesh is loaded.
+
+    Parameters
+    ----------
+    pair_stiffness : array_like, shape (P, n)
+        Stiffness ``k_i`` of each pair. [N/m]
+    in_mesh : array_like of bool, shape (P, n)
+        Which pairs are on the path of contact.
+    """
+    return float(in_mesh_pair_stiffness(pair_stiffness, in_mesh).sum(axis=0).mean())  # Eq. (II.41)
+
+
 @dataclass(frozen=True)
 class MeshCycle:
     """Mesh stiffness and static load sharing over one mesh cycle.
@@ -180,7 +222,7 @@ class MeshCycle:
         Factor by which every pair stiffness of gearlib's model was
         multiplied (1: the model as computed; see :func:`mesh_cycle`). [-]
     computed_mean : float or None
-        Mean mesh stiffness of the model before the scale (Eq. II.41);
+        :attr:`mean_mesh_stiffness` of the model before the scale (Eq. II.41);
         None: not recorded, the same as :attr:`mean_mesh_stiffness` when
         the scale is 1. [N/m]
     in_mesh : ndarray of bool, shape (P, n)
@@ -280,17 +322,45 @@ class MeshCycle:
 
     @property
     def mesh_stiffness(self) -> np.ndarray:
-        """Mesh stiffness: the sum of the loaded pairs' stiffnesses. [N/m]"""
+        """Static mesh stiffness: the sum of the statically loaded pairs' stiffnesses. [N/m]
+
+        Where a relieved (or otherwise separated) pair does not touch under
+        the static load, it is left out; its mean is
+        :attr:`loaded_mean_mesh_stiffness`.  The dynamics hold every pair in
+        mesh (:attr:`in_mesh_stiffness`); with perfect involutes the two are
+        the same.
+        """
         return np.where(self.loaded, self.pair_stiffness, 0.0).sum(axis=0)
 
     @property
+    def in_mesh_pair_stiffness(self) -> np.ndarray:
+        """Each pair's stiffness where it is in mesh, touching or not, shape (P, n) (:func:`in_mesh_pair_stiffness`). [N/m]"""
+        return in_mesh_pair_stiffness(self.pair_stiffness, self.in_mesh)
+
+    @property
+    def in_mesh_stiffness(self) -> np.ndarray:
+        """Mesh stiffness with every pair in mesh touching: the dynamics' curve (:attr:`gearlib.dynamics.MeshStiffnessCurve.stiffness`). [N/m]"""
+        return self.in_mesh_pair_stiffness.sum(axis=0)
+
+    @property
     def mean_mesh_stiffness(self) -> float:
-        """Average mesh stiffness over the cycle positions (Eq. II.41). [N/m]"""
+        """The system's mean mesh stiffness: every pair in mesh, averaged over the cycle (Eq. II.41, :func:`mean_mesh_stiffness`). [N/m]
+
+        The mean the dynamics, the modal analysis and the mesh damping use,
+        and the one a case's ``[mesh] stiffness`` sets.  With a profile
+        modification that lets a pair go under the static load it is above
+        :attr:`loaded_mean_mesh_stiffness`.
+        """
+        return mean_mesh_stiffness(self.pair_stiffness, self.in_mesh)
+
+    @property
+    def loaded_mean_mesh_stiffness(self) -> float:
+        """Mean of the static mesh stiffness :attr:`mesh_stiffness` (the statically loaded pairs only) over the cycle. [N/m]"""
         return float(self.mesh_stiffness.mean())
 
     @property
     def computed_mean_mesh_stiffness(self) -> float:
-        """Mean mesh stiffness of gearlib's model before :attr:`stiffness_scale` (Eq. II.41). [N/m]"""
+        """:attr:`mean_mesh_stiffness` of gearlib's model before :attr:`stiffness_scale` (Eq. II.41). [N/m]"""
         if self.computed_mean is not None:
             return self.computed_mean
         return self.mean_mesh_stiffness / self.stiffness_scale
@@ -319,7 +389,11 @@ class MeshCycle:
         }
 
     def to_frame(self) -> pd.DataFrame:
-        """The cycle as a table, one row per position, SI units in the column names."""
+        """The cycle as a table, one row per position, SI units in the column names.
+
+        ``mesh_stiffness_N_per_m`` is the static one (:attr:`mesh_stiffness`),
+        ``in_mesh_stiffness_N_per_m`` the dynamics' (:attr:`in_mesh_stiffness`).
+        """
         per_pair = {}
         for i, letter in enumerate(PAIR_LETTERS[: self.pairs]):
             per_pair[f"pair_{letter}_stiffness_N_per_m"] = self.pair_stiffness[i]
@@ -332,6 +406,7 @@ class MeshCycle:
                 "roll_angle_deg": np.degrees(self.roll_angle),
                 "position_m": self.position,
                 "mesh_stiffness_N_per_m": self.mesh_stiffness,
+                "in_mesh_stiffness_N_per_m": self.in_mesh_stiffness,
                 **per_pair,
                 "static_transmission_error_m": self.transmission_error,
             }
@@ -340,10 +415,17 @@ class MeshCycle:
     def to_dict(self) -> dict:
         """The JSON ``stiffness`` object: SI, units in the keys.
 
-        ``mesh_stiffness_N_per_m``, ``mean_mesh_stiffness_N_per_m`` and
-        ``single_pair_stiffness_N_per_m`` are the scaled values (what the
-        dynamics uses); ``computed_mean_mesh_stiffness_N_per_m`` is the mean
-        of gearlib's model before the scale, and ``scale`` the factor.
+        Every stiffness is scaled (what the dynamics uses).
+        ``mean_mesh_stiffness_N_per_m`` is the system's mean mesh stiffness
+        (:attr:`mean_mesh_stiffness`: a case's ``[mesh] stiffness`` when it
+        gives one, the modal analysis's), the mean of
+        ``in_mesh_stiffness_N_per_m`` (every pair in mesh, the dynamics'
+        curve); ``computed_mean_mesh_stiffness_N_per_m`` is that mean of
+        gearlib's model before the scale, and ``scale`` the factor.
+        ``mesh_stiffness_N_per_m`` is the static mesh stiffness (the pairs
+        the static load keeps in contact) and
+        ``loaded_mean_mesh_stiffness_N_per_m`` its mean; with perfect
+        involutes both curves and both means are the same.
         ``load_share`` is pair a's; ``pair_load_N``, ``pair_separation_m``
         and ``pair_in_mesh`` hold one list per pair (a, b, c).
         ``profile_deviation`` gives each gear's deviation over its active
@@ -356,7 +438,9 @@ class MeshCycle:
             "pairs": self.pairs,
             "roll_angle_deg": np.degrees(self.roll_angle).tolist(),
             "mesh_stiffness_N_per_m": self.mesh_stiffness.tolist(),
+            "in_mesh_stiffness_N_per_m": self.in_mesh_stiffness.tolist(),
             "mean_mesh_stiffness_N_per_m": self.mean_mesh_stiffness,
+            "loaded_mean_mesh_stiffness_N_per_m": self.loaded_mean_mesh_stiffness,
             "computed_mean_mesh_stiffness_N_per_m": self.computed_mean_mesh_stiffness,
             "scale": self.stiffness_scale,
             "path_roll_angle_deg": np.degrees(self.path_roll_angle).tolist(),
@@ -446,7 +530,8 @@ def mesh_cycle(
     stiffness_scale : float
         Factor on every pair stiffness of the model, ``> 0`` (the compliances
         are divided by it before the loads are shared): the curve keeps its
-        shape and its mean becomes ``stiffness_scale`` times the model's.
+        shape and its mean (:attr:`MeshCycle.mean_mesh_stiffness`, every
+        pair in mesh) becomes ``stiffness_scale`` times the model's.
         :class:`gearlib.case.Case` sets it so that the mean is a case's
         ``[mesh] stiffness``.  Without deviations the load shares do not
         depend on it; with deviations the stiffer (or softer) pairs share
@@ -503,8 +588,7 @@ def mesh_cycle(
         q = pair_compliance(pair, s_clipped.ravel(), contact, models=models).total.reshape(rows, positions)
         stiffness = np.where(in_mesh, 1.0 / q, 0.0)
         load, te = static_load_sharing(stiffness, separation, in_mesh, w)
-    # the model's mean (Eq. II.41): the loaded pairs' stiffnesses summed, averaged over the cycle
-    computed_mean = float(np.where(load > 0, stiffness, 0.0).sum(axis=0).mean())
+    computed_mean = mean_mesh_stiffness(stiffness, in_mesh)  # the model's mean (Eq. II.41), every pair in mesh
     scale = float(stiffness_scale)
     if scale != 1.0:
         stiffness = stiffness * scale

@@ -175,9 +175,13 @@ def test_json_stiffness_object(capsys):
     st = data["stiffness"]
     n = st["positions"]
     assert n == 121  # report §III.3.1
-    for key in ("roll_angle_deg", "mesh_stiffness_N_per_m", "single_pair_stiffness_N_per_m", "load_share", "static_transmission_error_m", "path_roll_angle_deg"):
+    for key in ("roll_angle_deg", "mesh_stiffness_N_per_m", "in_mesh_stiffness_N_per_m", "single_pair_stiffness_N_per_m", "load_share",
+                "static_transmission_error_m", "path_roll_angle_deg"):
         assert len(st[key]) == n, key
-    assert st["mean_mesh_stiffness_N_per_m"] == pytest.approx(sum(st["mesh_stiffness_N_per_m"]) / n, rel=1e-12)
+    assert st["mean_mesh_stiffness_N_per_m"] == pytest.approx(sum(st["in_mesh_stiffness_N_per_m"]) / n, rel=1e-12)
+    # perfect involutes: every pair in mesh is loaded, the static curve is the dynamics' one
+    assert st["mesh_stiffness_N_per_m"] == st["in_mesh_stiffness_N_per_m"]
+    assert st["loaded_mean_mesh_stiffness_N_per_m"] == st["mean_mesh_stiffness_N_per_m"]
     assert st["transmitted_load_N"] == pytest.approx(1000 * 4.4482216152605)
     assert st["roll_angle_deg"][0] == pytest.approx(data["geometry"]["roll_angle_deg"]["A"])
     assert all(0 <= s <= 1 for s in st["load_share"])

@@ -312,3 +312,42 @@ def test_stiffness_scale_shares_the_load_anew_with_errors():
     np.testing.assert_allclose(scaled.load[0], load_a, rtol=1e-9)
     np.testing.assert_allclose(scaled.transmission_error, te, rtol=1e-9)
     assert scaled.computed_mean_mesh_stiffness == pytest.approx(base.mean_mesh_stiffness, rel=1e-12)
+    assert scaled.mean_mesh_stiffness == pytest.approx(2.0 * base.mean_mesh_stiffness, rel=1e-12)  # the loads move, the mean does not
+
+
+def test_the_mean_holds_every_pair_in_mesh():
+    """Issue 24: the mean (Eq. II.41) is the one the dynamics use, every pair in mesh summed whether it touches or
+    not.  A relief deeper than the teeth deflect lets pairs go under the static load: the static mesh stiffness
+    (loaded pairs) drops there, the mean does not; the dynamics' curve is the cycle's in-mesh one, its mean the
+    cycle's mean to the last bit; a scale multiplies that mean exactly."""
+    from gearlib.dynamics import MeshStiffnessCurve
+    from gearlib.mesh import in_mesh_pair_stiffness, mean_mesh_stiffness
+
+    pair = preset_pair()
+    plain = mesh_cycle(pair, LOAD)
+    relieved = mesh_cycle(pair, LOAD, **relief_on_both(pair, 0.0010 * INCH))
+    assert not np.array_equal(relieved.loaded, relieved.in_mesh)  # some pairs in mesh let go
+    np.testing.assert_array_equal(plain.loaded, plain.in_mesh)  # perfect involutes: every pair in mesh is loaded
+    for cycle in (plain, relieved):
+        in_mesh = np.where(cycle.in_mesh, cycle.pair_stiffness, 0.0)
+        np.testing.assert_array_equal(cycle.in_mesh_pair_stiffness, in_mesh)
+        np.testing.assert_array_equal(in_mesh_pair_stiffness(cycle.pair_stiffness, cycle.in_mesh), in_mesh)
+        assert cycle.mean_mesh_stiffness == mean_mesh_stiffness(cycle.pair_stiffness, cycle.in_mesh) == float(in_mesh.sum(axis=0).mean())
+        assert cycle.loaded_mean_mesh_stiffness == float(cycle.mesh_stiffness.mean())
+        curve = MeshStiffnessCurve.from_cycle(cycle)
+        np.testing.assert_array_equal(curve.stiffness, cycle.in_mesh_stiffness)
+        assert curve.mean == cycle.mean_mesh_stiffness
+    # the transmitted load in the contact compliance (Eq. II.37): a relief changes no pair stiffness, so not the mean
+    np.testing.assert_array_equal(relieved.in_mesh_stiffness, plain.in_mesh_stiffness)
+    assert relieved.mean_mesh_stiffness == plain.mean_mesh_stiffness == plain.loaded_mean_mesh_stiffness
+    assert relieved.loaded_mean_mesh_stiffness < 0.95 * relieved.mean_mesh_stiffness
+    d = relieved.to_dict()
+    assert d["mean_mesh_stiffness_N_per_m"] == pytest.approx(np.mean(d["in_mesh_stiffness_N_per_m"]), rel=1e-12)
+    assert d["loaded_mean_mesh_stiffness_N_per_m"] == pytest.approx(np.mean(d["mesh_stiffness_N_per_m"]), rel=1e-12)
+    frame = relieved.to_frame()
+    np.testing.assert_array_equal(frame["in_mesh_stiffness_N_per_m"], relieved.in_mesh_stiffness)
+    np.testing.assert_array_equal(frame["mesh_stiffness_N_per_m"], relieved.mesh_stiffness)
+    for scale in (0.5, 1.7):
+        scaled = mesh_cycle(pair, LOAD, stiffness_scale=scale, **relief_on_both(pair, 0.0010 * INCH))
+        assert scaled.mean_mesh_stiffness == pytest.approx(scale * relieved.mean_mesh_stiffness, rel=1e-12)
+        assert scaled.computed_mean_mesh_stiffness == relieved.mean_mesh_stiffness

@@ -122,3 +122,31 @@ def test_overflowing_matrices_raise():
     # LAPACK fails on this one (a LinAlgError before): a ValueError naming the values
     with pytest.raises(ValueError, match=r"cannot be computed in double precision .* check the inertias .* orders of magnitude apart"):
         natural_frequencies(inertia_matrix(1e-300, 1e-300, 1e-300, 1e-300), stiffness_matrix(1e-300, 1e-300, 1e20, 0.05, 0.05), 36)
+
+
+# A linear tip relief of 0.0010 in from 24.5 deg of roll (the nasa-gear-noise-rig preset's, tests/test_case_inputs.py's):
+# on the §III.3 gears at 1000 lbf it is deeper than the teeth deflect, so the relieved tips let go under the static load.
+TIP_RELIEF = '\ntip_relief = "0.0010 in"\ntip_relief_start = "24.5 deg"\ntip_relief_shape = "linear"\n'
+
+
+@pytest.mark.parametrize("relieved", [("pinion",), ("pinion", "gear")], ids=["pinion only", "both gears"])
+def test_critical_speeds_of_the_nasa_baseline_preset_with_tip_relief(relieved):
+    """Report §III.3: 'the first three system critical speeds were 89.6 rpm, 179.1 rpm, and 8688 rpm', with the
+    report's mean mesh stiffness 3.5355e6 lb/in.  [mesh] stiffness is the mean the modal analysis uses whatever the
+    profile modification (issue 24): a relief does not move the critical speeds of a given mean (before the fix, the
+    scale was fitted to the loaded pairs only and the mesh mode moved to 9171 rpm, pinion only, and 9770 rpm, both)."""
+    import warnings
+
+    from gearlib.case import loads_case, preset_text
+
+    text = preset_text("nasa-baseline") + "".join(f"\n[{which}.modification]{TIP_RELIEF}" for which in relieved)
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        case = loads_case(text, "nasa-baseline with tip relief")
+        cycle = case.mesh_cycle()
+        system = case.gear_system()
+    assert not np.array_equal(cycle.loaded, cycle.in_mesh)  # a relieved pair in mesh carries no static load
+    speeds = system.modal().critical_speeds
+    assert speeds[0] == pytest.approx(89.6, abs=0.05)
+    assert speeds[1] == pytest.approx(179.1, abs=0.05)
+    assert speeds[2] == pytest.approx(8688, abs=1.0)  # printed to the rpm (gearlib: 8688.7)

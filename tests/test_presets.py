@@ -13,6 +13,8 @@ import warnings
 
 import numpy as np
 import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
 
 from gearlib.case import CaseError, format_summary, load_case, loads_case, preset_names, preset_text
 from gearlib.cli import EXIT_BAD_INPUT, main
@@ -173,6 +175,106 @@ def test_a_study_runs_on_the_given_stiffness(report):
     for parameter, value in [("tooth_stiffness_scale", 1.0), ("transmitted_load", report.transmitted_load), ("diametral_pitch", 8.0)]:
         study = quiet(parameter_study, report, parameter, [value], speeds)[value]
         np.testing.assert_allclose(study.dynamic_factor, base.dynamic_factor, rtol=1e-9, err_msg=parameter)
+
+
+# --- the given mean with profile modifications (issue 24) -----------------------------------
+
+# 0.0010 in of linear tip relief from 24.5 deg of roll (the nasa-gear-noise-rig preset's): deeper than these teeth
+# deflect at 1000 lbf, so relieved pairs in mesh let go under the static load.
+TIP_RELIEF = '\ntip_relief = "0.0010 in"\ntip_relief_start = "24.5 deg"\ntip_relief_shape = "linear"\n'
+RELIEVED = {"none": (), "pinion": ("pinion",), "gear": ("gear",), "both": ("pinion", "gear")}
+
+
+def relieved(name, where):
+    """Preset ``name`` with TIP_RELIEF on the gears ``where`` names, read from its case-file text."""
+    text = preset_text(name) + "".join(f"\n[{which}.modification]{TIP_RELIEF}" for which in where)
+    return quiet(loads_case, text, f"{name} with tip relief on {'+'.join(where) or 'neither gear'}")
+
+
+@pytest.mark.parametrize("where", RELIEVED.values(), ids=RELIEVED)
+def test_the_dynamics_mean_is_the_given_stiffness_with_or_without_modifications(report, where):
+    """[mesh] stiffness is the mean the dynamics use (GearSystem.mesh.mean, every pair in mesh touching or not),
+    and so the modal analysis's, the mesh damping's (Eq. III.13) and the static deflection's, whatever the relief.
+    Before issue 24 the scale was fitted to the statically loaded pairs: 6.90e8 N/m (pinion) and 7.83e8 N/m
+    (both) instead of 6.19e8."""
+    case = relieved("nasa-baseline", where)
+    cycle, system, plain = case.mesh_cycle(), quiet(case.gear_system), report.gear_system()
+    if where:
+        assert not np.array_equal(cycle.loaded, cycle.in_mesh)  # a relieved pair in mesh carries no static load
+    assert system.mesh.mean == pytest.approx(REPORT_MESH_STIFFNESS, rel=1e-12)
+    assert cycle.mean_mesh_stiffness == pytest.approx(REPORT_MESH_STIFFNESS, rel=1e-12)
+    assert case.stiffness_scale * case.computed_mean_mesh_stiffness == pytest.approx(REPORT_MESH_STIFFNESS, rel=1e-12)
+    assert case.stiffness_scale == pytest.approx(report.stiffness_scale, rel=1e-12)  # a relief changes no pair stiffness
+    assert system.mesh_damping == pytest.approx(plain.mesh_damping, rel=1e-12)
+    assert system.static_deflection() == pytest.approx(plain.static_deflection(), rel=1e-12)
+    np.testing.assert_allclose(system.modal().critical_speeds, plain.modal().critical_speeds, rtol=1e-12)
+
+
+@settings(max_examples=25, deadline=None)
+@given(
+    amount_in=st.floats(0.0, 0.002),
+    start=st.floats(0.0, 0.9),
+    shape=st.sampled_from(["linear", "parabolic"]),
+    slope_in=st.floats(0.0, 0.0005),
+    where=st.sampled_from(list(RELIEVED.values())),
+    given_lb_in=st.floats(1.5e6, 7e6),
+)
+def test_any_modification_keeps_the_given_mean(report, amount_in, start, shape, slope_in, where, given_lb_in):
+    """Property: for any tip relief (amount, start between the start of active profile and the tip, shape) and
+    slope error on either gear or both, and any given stiffness, the dynamics' mean is the given one to 1e-12."""
+    import dataclasses
+
+    from gearlib.modification import ProfileModification, Relief, active_profile, check_against_pair
+
+    sap, tip = active_profile(report.pair, "pinion")  # the two gears are alike
+    relief = Relief(amount_in * INCH, sap + start * (tip - sap), "roll_angle", shape) if amount_in > 0 else Relief()
+    modification = ProfileModification(tip_relief=relief, slope_error=slope_in * INCH)
+    for which in where:
+        check_against_pair(modification, report.pair, which)
+    given_stiffness = given_lb_in * LBF_PER_IN
+    case = dataclasses.replace(report, mesh_stiffness=given_stiffness, **{f"{which}_modification": modification for which in where})
+    assert case.gear_system(friction=False).mesh.mean == pytest.approx(given_stiffness, rel=1e-12)
+
+
+@pytest.mark.parametrize("where", [("pinion",), ("pinion", "gear")], ids=["pinion", "both"])
+def test_study_variants_keep_the_given_mean_with_tip_relief(where):
+    """gearlib.study.vary on a relieved case: the load, damping, shaft and inertia variants keep [mesh] stiffness,
+    tooth_stiffness_scale multiplies it, a diametral_pitch variant carries the base factor (the same as without the
+    relief) onto its own computed mean."""
+    report, computed = relieved("nasa-baseline", where), relieved("nasa-baseline-computed", where)
+    for parameter, value in [("transmitted_load", 4000 * LBF), ("mesh_damping_ratio", 0.05), ("shaft_stiffness", 2000.0),
+                             ("gear_inertia_scale", 1.5)]:
+        variant = quiet(vary, report, parameter, value)
+        assert quiet(variant.gear_system).mesh.mean == pytest.approx(REPORT_MESH_STIFFNESS, rel=1e-12), parameter
+    for value in (0.7, 1.4):
+        variant = quiet(vary, report, "tooth_stiffness_scale", value)
+        assert quiet(variant.gear_system).mesh.mean == pytest.approx(value * REPORT_MESH_STIFFNESS, rel=1e-12)
+    base_factor = quiet(load_case, "nasa-baseline").stiffness_scale
+    assert report.stiffness_scale == pytest.approx(base_factor, rel=1e-12)
+    for pitch in (6.0, 12.0):
+        model = quiet(vary, computed, "diametral_pitch", pitch).mesh_cycle().mean_mesh_stiffness
+        variant = quiet(vary, report, "diametral_pitch", pitch)
+        assert quiet(variant.gear_system).mesh.mean == pytest.approx(base_factor * model, rel=1e-12)
+
+
+def test_stiffness_fields_and_summary_with_tip_relief():
+    """The JSON stiffness object of a relieved case: the mean is the given stiffness, the mean of the in-mesh curve
+    (the dynamics') and the modal analysis's; the static curve of the loaded pairs has its own, lower mean."""
+    case = relieved("nasa-baseline", ("pinion", "gear"))
+    block = case.mesh_cycle().to_dict()
+    mean = block["mean_mesh_stiffness_N_per_m"]
+    assert mean == pytest.approx(REPORT_MESH_STIFFNESS, rel=1e-12)
+    assert mean == pytest.approx(np.mean(block["in_mesh_stiffness_N_per_m"]), rel=1e-12)
+    assert mean == pytest.approx(block["scale"] * block["computed_mean_mesh_stiffness_N_per_m"], rel=1e-12)
+    assert mean == pytest.approx(quiet(case.gear_system).mesh.mean, rel=1e-12)  # the JSON modal block's
+    assert block["loaded_mean_mesh_stiffness_N_per_m"] == pytest.approx(np.mean(block["mesh_stiffness_N_per_m"]), rel=1e-12)
+    assert block["loaded_mean_mesh_stiffness_N_per_m"] < 0.95 * mean
+    text = quiet(format_summary, case, sweep=False)
+    line = next(line for line in text.splitlines() if "mean (Eq. II.41)" in line)
+    assert "3.5355e+06 lbf/in (every pair in mesh, as in the dynamics; the statically loaded pairs only: " in line
+    assert "scaled to the given 3.5355e+06 lbf/in" in text and "mesh stiffness 3.5355e+06 lbf/in" in text
+    plain = quiet(format_summary, quiet(load_case, "nasa-baseline"), sweep=False)
+    assert "statically loaded pairs only" not in plain and "(static: the loaded pairs)" not in plain
 
 
 # --- output ---------------------------------------------------------------------------------

@@ -58,7 +58,8 @@ def mesh_damping(damping_ratio, mesh_stiffness, pinion_inertia, gear_inertia, ba
     damping_ratio : float
         Mesh damping ratio ``xi`` (report: 0.03-0.17, §III.3 uses 0.10). [-]
     mesh_stiffness : float
-        Average mesh stiffness (Eq. II.41). [N/m]
+        Average mesh stiffness (Eq. II.41), every pair in mesh
+        (:attr:`MeshStiffnessCurve.mean`). [N/m]
     pinion_inertia, gear_inertia : float
         ``J_1``, ``J_2``. [kg m^2]
     base_radius_1, base_radius_2 : float
@@ -149,19 +150,15 @@ class MeshStiffnessCurve:
     def from_cycle(cls, cycle) -> "MeshStiffnessCurve":
         """The curve of a :class:`gearlib.mesh.MeshCycle`, pair by pair.
 
-        With the cycle's ``pair_separation`` (its profile deviations), every
-        pair in mesh enters with its separation: whether it touches is then
-        decided by the dynamics.  A cycle without ``pair_separation`` (perfect
-        involutes, or a cycle of the older load sharing with profile errors)
-        gives its statically loaded pairs with zero separations, as before.
-        Either way, with zero deviations the curve is the loaded pairs' one.
+        Every pair in mesh enters with its separation (the cycle's profile
+        deviations): whether it touches is then decided by the dynamics.  The
+        pairs are :attr:`gearlib.mesh.MeshCycle.in_mesh_pair_stiffness`, so
+        :attr:`mean` is the cycle's
+        :attr:`~gearlib.mesh.MeshCycle.mean_mesh_stiffness`, the mean a
+        case's ``[mesh] stiffness`` sets.  With zero deviations every pair in
+        mesh is loaded and the curve is the loaded pairs' one.
         """
-        separation = getattr(cycle, "pair_separation", None)
-        if separation is None:
-            pairs = np.where(cycle.loaded, cycle.pair_stiffness, 0.0)
-            return cls(pairs.sum(axis=0), pairs)
-        pairs = np.where(cycle.in_mesh, cycle.pair_stiffness, 0.0)
-        return cls(pairs.sum(axis=0), pairs, np.where(cycle.in_mesh, separation, 0.0))
+        return cls(cycle.in_mesh_stiffness, cycle.in_mesh_pair_stiffness, np.where(cycle.in_mesh, cycle.pair_separation, 0.0))
 
     @classmethod
     def rectangular(cls, double: float, single: float, double_fraction: float, intervals: int = 121) -> "MeshStiffnessCurve":
