@@ -1,14 +1,15 @@
 """The parametric study (report §III.3): speed sweeps and two-parameter studies.
 
 A sweep solves the periodic steady state at each speed with
-:func:`gearlib.dynamics.steady_state`, in order, each speed starting Newton
-from the previous speed's periodic state when the teeth separate
-(continuation); while they stay in contact every speed is one linear solve.
-A separating mesh is nonlinear, and near its resonances two stable periodic
-solutions can coexist: the sweep runs up and down (:data:`DIRECTIONS`),
-follows each branch, and finds the bands where they coexist and the jump
-speeds (:class:`Jump`).  Results come back as :class:`SweepResult` (and
-pandas tables through ``to_frame``).
+:func:`gearlib.dynamics.steady_state`, following each branch of solutions
+by continuation in steps of its own size (the grid only says where results
+are reported); while the teeth stay in contact every speed is one linear
+solve.  A separating mesh is nonlinear, and near its resonances several
+stable periodic solutions can coexist: the sweep runs up and down
+(:data:`DIRECTIONS`), follows each branch to its folds, looks from seeded
+starts for branches neither run reaches, and finds the bands where
+solutions coexist and the jump speeds (:class:`Jump`).  Results come back
+as :class:`SweepResult` (and pandas tables through ``to_frame``).
 """
 
 from __future__ import annotations
@@ -419,15 +420,29 @@ def speed_sweep(system: GearSystem, speeds_rpm, *, direction: str = "both", prog
                 **solver_options) -> SweepResult:
     """Steady-state response at each speed, continued along the speed axis, up, down or both ways.
 
-    A separating mesh is a nonlinear system, and near its resonances two
-    stable periodic solutions can coexist at one speed: a lower one reached
-    sweeping up and an upper one reached sweeping down (the jump phenomenon
-    of gear rigs).  Each direction follows one branch: its speeds are solved
-    in order, each starting Newton from the previous speed's periodic state
-    while the teeth separate (continuation); while they stay in contact a
-    speed is one linear solve (one batched solve for all of them).  A
-    continued orbit that is not periodic (not converged, or unstable by its
-    Floquet multipliers) is retried with longer settling, then afresh.
+    A separating mesh is a nonlinear system, and near its resonances
+    several stable periodic solutions can coexist at one speed: a lower one
+    reached sweeping up and an upper one reached sweeping down (the jump
+    phenomenon of gear rigs), and branches that neither run reaches.  Each
+    direction follows one branch by continuation: each step starts Newton
+    on the secant prediction from the branch's last two orbits, and the
+    steps are the branch's own, sized by how well the last was predicted
+    (:data:`CONTINUATION_TARGET`), not the grid's; the grid only says where
+    results are reported.  Where a branch ends (a fold, located to
+    :data:`MIN_CONTINUATION_STEP` of the speed) the gears jump there, and
+    the branch they land on is followed on.  While the teeth stay in
+    contact a speed is one linear solve (one batched solve for all of
+    them).
+
+    Swept both ways, a seeded search then looks for the branches that
+    neither continuation reaches: at a fixed lattice of speeds
+    (:func:`seed_speeds`, every 20 % over the mesh mode's resonances) the
+    period map starts from large mesh oscillations, free flight and
+    back-side contact (:func:`seed_states`), every distinct stable orbit is
+    kept and followed both ways over the grid (:attr:`SweepResult.others`),
+    and the envelope is the largest dynamic factor over every stable
+    solution found.  So a coarse grid and a fine one, and a range and a
+    part of it, give the same envelope where they overlap.
 
     Parameters
     ----------
@@ -471,8 +486,11 @@ def sweep_stages(system: GearSystem, speeds_rpm, *, direction: str = "both", pro
 
     For ``direction="both"`` it yields the branch swept up (a one-direction
     :class:`SweepResult`, ``direction="up"``) as soon as it is solved, then
-    the two-way result that adds the branch swept down to it, which is what
-    :func:`speed_sweep` returns (the upward branch is not solved again).
+    the two-way result that adds the branch swept down to it (the upward
+    branch is not solved again), and then, where the seeded search finds
+    branches that neither continuation reaches, the result with them
+    (:attr:`SweepResult.others`).  The last is what :func:`speed_sweep`
+    returns.
     For one direction it yields that result once.  The study explorer draws
     the first while the second is solved.  Parameters, results and errors
     are those of :func:`speed_sweep`; bad speeds or direction raise here,
@@ -586,10 +604,8 @@ def _branch(system, speeds, order, linear, solver_options, label, bar, first=Non
                     elif not responses:
                         response = _solved(system, rpm, None, linear_tried, solver_options)
                     else:
-                        response, trail, step = _continued(system, trail, rpm, step, solver_options)
-                        if response is None:  # the branch ends (a fold) before rpm: the gears jump
-                            stepped = False
-                            response = _jumped(system, trail[-1], rpm, linear[i], linear_tried, solver_options)
+                        response, trail, step, jumped = _followed(system, trail, rpm, step, linear[i], linear_tried, solver_options)
+                        stepped = not jumped
                 except ValueError as exc:
                     if not label or type(exc) is not ValueError:  # keep subclasses (CaseError) as they are
                         raise
@@ -722,25 +738,6 @@ def solutions_at(system: GearSystem, speed_rpm: float, *, from_static=None, **so
     return Solutions(from_static, tuple(others))
 
 
-def _predicted_start(responses: list, rpm: float) -> np.ndarray | None:
-    """Newton's start at ``rpm`` from the branch so far: None unless the last orbit separates.
-
-    After two separating orbits the start is extrapolated linearly in speed
-    (a secant predictor), which saves Newton steps; the previous orbit
-    itself otherwise.
-    """
-    if not responses or not responses[-1].separated:
-        return None
-    last = responses[-1]
-    if len(responses) < 2 or not responses[-2].separated or responses[-2].speed_rpm == last.speed_rpm:
-        return last.initial_state
-    before = responses[-2]
-    step = (rpm - last.speed_rpm) / (last.speed_rpm - before.speed_rpm)
-    if not 0.0 < step <= 2.0:  # not the next speed of an evenly stepped branch: no extrapolation
-        return last.initial_state
-    return last.initial_state + step * (last.initial_state - before.initial_state)
-
-
 CONTINUATION_DISTANCE = 0.5
 """Largest distance between a continuation step's predicted start and the orbit it converges to, in
 the convergence scales of the state (the static deflection, and that times the mesh frequency):
@@ -815,19 +812,19 @@ def _continued(system, trail: list, rpm: float, step, solver_options):
     return None, trail, None
 
 
-SEED_SPACING = 1.15
+SEED_SPACING = 1.2
 """Ratio of neighbouring seed speeds: a sweep starts the period map from :func:`seed_states` at the
-grid speeds nearest ``SEED_SPACING**k`` rpm (every 15 % of speed) and at both ends of its range, looking for branches its
-two continuations do not reach. [-]"""
+speeds ``SEED_SPACING**k`` rpm (every 20 % of speed, :func:`seed_speeds`), looking for branches
+its two continuations do not reach. [-]"""
 SEED_AMPLITUDES = (3.0, 6.0, 12.0, 24.0)
 """Amplitudes of the seeded mesh oscillations, in static deflections (dynamic factors of about 4 to 25):
 a branch's orbits are reached from a start of about their own amplitude. [-]"""
 SEED_FLIGHT_AMPLITUDE = 6.0
 """Amplitude of the free-flight and back-side seeds, in static deflections. [-]"""
-SEED_SCREEN_PERIODS = 12
+SEED_SCREEN_PERIODS = 8
 """Mesh periods a seeded start is advanced before it is compared with the orbits known at its speed:
 a start within :data:`SEED_SETTLED_DISTANCE` of one of them by then is on its way there. [-]"""
-SEED_SETTLED_DISTANCE = 0.05
+SEED_SETTLED_DISTANCE = 0.2
 """See :data:`SEED_SCREEN_PERIODS`; in the state's convergence scales. [-]"""
 SAME_ORBIT_DISTANCE = 1e-3
 """Two periodic orbits at one speed whose states at the start of a mesh period are closer than this
@@ -865,70 +862,119 @@ def seed_states(system: GearSystem, speed_rpm: float) -> list:
     return states
 
 
-def _seed_indices(speeds: np.ndarray) -> np.ndarray:
-    """Indices of the grid speeds nearest the seed lattice ``SEED_SPACING**k`` rpm within the range, and of its ends, each once.
+SEARCH_DOMAIN = (0.05, 2.5)
+"""Speeds where a sweep looks for further branches, as multiples of the mesh mode's critical speed
+(the highest): its superharmonic resonances (down to about 1/8 of it, bent down by separation to
+about half their speed) up to past its principal parametric resonance (twice it); within
+:data:`SEARCH_REACH` of the sweep's range, and always the range itself. [-]"""
+SEARCH_REACH = 2.5
+"""How far beyond a sweep's range, as a factor on its ends, the seeded search looks for branches that
+reach into it. [-]"""
 
-    The lattice is fixed in absolute speed, so that a sub-range's seeds are
-    the full range's within it (plus its ends): the search does not depend
-    on where the range starts.
+
+def seed_speeds(system: GearSystem, speed_min: float, speed_max: float) -> np.ndarray:
+    """The speeds at which a sweep over ``speed_min``-``speed_max`` starts :func:`seed_states`. [rpm]
+
+    The lattice ``SEED_SPACING**k`` rpm over the search domain
+    (:data:`SEARCH_DOMAIN`, :data:`SEARCH_REACH`), fixed in absolute speed
+    and not on the sweep's grid: a coarse grid and a fine one, and a range
+    and a part of it, start the same seeds where they overlap.
     """
-    low, high = float(speeds.min()), float(speeds.max())
+    critical = float(np.max(system.modal().critical_speeds))
+    low = min(speed_min, max(SEARCH_DOMAIN[0] * critical, speed_min / SEARCH_REACH))
+    high = max(speed_max, min(SEARCH_DOMAIN[1] * critical, speed_max * SEARCH_REACH))
     first, last = math.ceil(math.log(low) / math.log(SEED_SPACING)), math.floor(math.log(high) / math.log(SEED_SPACING))
-    lattice = np.concatenate([[low], SEED_SPACING ** np.arange(first, last + 1, dtype=float), [high]])
-    return np.unique([int(np.argmin(np.abs(speeds - rpm))) for rpm in lattice])
+    return SEED_SPACING ** np.arange(first, last + 1, dtype=float)
 
 
 def _state_distance(system, a: np.ndarray, b: np.ndarray, rpm: float) -> float:
     return float(np.max(np.abs(a[:6] - b[:6]) / _scale(system, rpm)))
 
 
-def _seeded_branches(system, speeds, known: list, solver_options, label="") -> list:
+def _seeded_branches(system, speeds, known: list, solver_options) -> list:
     """Branches that the two continuations of a sweep do not reach, found from seeded starts.
 
     ``known[i]`` lists the periodic responses known at ``speeds[i]`` (the up
-    and down branches'); it is extended with each new branch's.  At the seed
-    speeds (:func:`_seed_indices`) each of :func:`seed_states` is advanced
+    and down branches'); it is extended with each new branch's.  At each
+    seed speed (:func:`seed_speeds`) each of :func:`seed_states` is advanced
     :data:`SEED_SCREEN_PERIODS` periods; one that is not then settling onto
-    a known orbit is solved (Newton on the period map), and a stable orbit
-    that is new is followed both ways over the sweep's speeds
-    (:func:`_continued`), until its branch ends or joins a known one.
-    Returns one ``{index: response}`` per new branch.
+    the orbit reached from the static state there, or onto one found from
+    another seed, is solved (Newton on the period map), and each distinct
+    stable orbit is followed both ways over the sweep's speeds
+    (:func:`_continued`) until its branch ends (a fold) or joins a branch
+    already known.  Returns one ``{index: response}`` per new branch.
     """
     from .dynamics.periodic import settled_states
 
     ascending = np.argsort(speeds, kind="stable")
-    rank = np.empty_like(ascending)
-    rank[ascending] = np.arange(speeds.size)
     branches = []
 
-    def is_known(state, i, distance=SAME_ORBIT_DISTANCE):
-        return any(_state_distance(system, state, other.initial_state, speeds[i]) < distance for other in known[i])
+    def near(state, orbits, rpm, distance):
+        return any(_state_distance(system, state, orbit.initial_state, rpm) < distance for orbit in orbits)
 
-    for i in _seed_indices(speeds):
-        rpm = float(speeds[i])
+    lattice = seed_speeds(system, float(speeds.min()), float(speeds.max()))
+    batched = solver_options.get("method", "shooting") == "shooting"
+    linear = linear_steady_states(system, lattice, substeps=solver_options.get("substeps")) if batched else [None] * lattice.size
+    for rpm, from_static in zip(lattice, linear):
+        rpm = float(rpm)
+        if from_static is None:
+            from_static = _solved(system, rpm, None, batched, solver_options)
+        reached = [from_static] if from_static.periodic else []
         starts = [state for state, _name in seed_states(system, rpm)]
-        for screened in settled_states(system, rpm, starts, SEED_SCREEN_PERIODS, orbits=[r.initial_state for r in known[i]],
+        for screened in settled_states(system, rpm, starts, SEED_SCREEN_PERIODS, orbits=[r.initial_state for r in reached],
                                        distance=SEED_SETTLED_DISTANCE):
-            if screened is None or is_known(screened, i, SEED_SETTLED_DISTANCE):
+            if screened is None or near(screened, reached, rpm, SEED_SETTLED_DISTANCE):
                 continue
             found = steady_state(system, rpm, initial_state=screened, **{"settling_periods": 0, **solver_options})
-            if not found.periodic or is_known(found.initial_state, i):
+            if not found.periodic or near(found.initial_state, reached, rpm, SAME_ORBIT_DISTANCE):
                 continue
-            branch = {int(i): found}
-            known[i].append(found)
-            for step_direction in (1, -1):
+            reached.append(found)
+            branch = {}
+            above = ascending[speeds[ascending] >= rpm]
+            below = ascending[speeds[ascending] < rpm][::-1]
+            for indices in (above, below):
                 trail, step = [found], None
-                k = rank[i] + step_direction
-                while 0 <= k < speeds.size:
-                    j = int(ascending[k])
+                for j in indices:
+                    j = int(j)
                     response, trail, step = _continued(system, trail, float(speeds[j]), step, solver_options)
-                    if response is None or is_known(response.initial_state, j):
+                    if response is None or near(response.initial_state, known[j], speeds[j], SAME_ORBIT_DISTANCE):
                         break  # the branch ends (a fold), or it joins one already known from here on
                     branch[j] = response
                     known[j].append(response)
-                    k += step_direction
-            branches.append(branch)
+            if branch:
+                branches.append(branch)
     return branches
+
+
+MAX_JUMPS = 8
+"""Most jumps a branch may make between two reported speeds (a bound on the work). [-]"""
+
+
+def _followed(system, trail: list, rpm: float, step, linear, linear_tried, solver_options):
+    """What the gears do at ``rpm``, followed from ``trail[-1]``: ``(response, trail, step, jumped)``.
+
+    The branch is continued (:func:`_continued`); where it ends (a fold)
+    the gears jump there, just beyond the fold, not at the next reported
+    speed: the landing (:func:`_jumped`) is continued on to ``rpm``, so that
+    the speeds asked for do not move the jump.  ``linear`` and
+    ``linear_tried`` as :func:`_branch`'s, at ``rpm``.
+    """
+    jumped = False
+    for _ in range(MAX_JUMPS):
+        response, trail, step = _continued(system, trail, rpm, step, solver_options)
+        if response is not None:
+            return response, trail, step, jumped
+        jumped = True
+        last = trail[-1]
+        beyond = last.speed_rpm + math.copysign(2.0 * MIN_CONTINUATION_STEP * last.speed_rpm, rpm - last.speed_rpm)
+        if (beyond - rpm) * (rpm - last.speed_rpm) >= 0.0:  # the fold lies within the last sliver before rpm
+            break
+        landing = _jumped(system, last, beyond, None, False, solver_options)
+        if not landing.periodic:  # no stable motion just beyond the fold: what is found at rpm itself
+            break
+        trail, step = [landing], None
+    response = _jumped(system, trail[-1], rpm, linear, linear_tried, solver_options)
+    return response, [response], None, True
 
 
 def _jumped(system, last, rpm, linear, linear_tried, solver_options):
@@ -954,25 +1000,6 @@ def _solved(system, rpm, start, linear_tried, solver_options):
     if start is None and linear_tried:
         return _substep_steady_state(system, rpm, **solver_options)
     return steady_state(system, rpm, initial_state=start, **solver_options)
-
-
-def _retried(system, rpm, start, linear, continued, solver_options, settle_again=True, linear_tried=True):
-    """A continued orbit that is not periodic: settle longer from the same start, or start afresh.
-
-    Where the branch being followed ends (a fold of the response curve),
-    Newton from the previous speed's orbit either finds no periodic solution
-    nearby, and a longer settling from the same start is tried first (unless
-    ``settle_again`` is False: smaller continuation steps have already
-    failed), or it converges to the unstable orbit between the branches.
-    The attracting solution is then the one reached from the static state (a
-    jump).  ``linear`` and ``linear_tried`` as :func:`_branch`'s, at ``rpm``.
-    """
-    if settle_again and not continued.converged and "settling_periods" not in solver_options:
-        continued = steady_state(system, rpm, initial_state=start, settling_periods=RETRY_SETTLING_PERIODS, **solver_options)
-        if continued.periodic:
-            return continued
-    fresh = linear if linear is not None else _solved(system, rpm, None, linear_tried, solver_options)
-    return fresh if fresh.periodic or not continued.converged else continued
 
 
 def _sweep_result(responses, label, direction, complete=True) -> SweepResult:

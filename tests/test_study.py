@@ -291,7 +291,11 @@ def test_the_second_branch_takes_the_first_only_where_it_follows_it(system, two_
 
     def solved(direction):
         solves.clear()
-        result = speed_sweep(system, speeds, direction=direction)
+        if direction != "both":
+            return speed_sweep(system, speeds, direction=direction), len(solves)
+        stages = study_module.sweep_stages(system, speeds, direction=direction)
+        next(stages)
+        result = next(stages)  # the two continuations, before the seeded search for further branches
         return result, len(solves)
 
     (alone, down_solves), (_, up_solves), (both, both_solves) = solved("down"), solved("up"), solved("both")
@@ -400,7 +404,8 @@ def test_a_single_speed_inside_a_band_reports_both_solutions(system, two_way):
 
 def test_sweep_stages_give_the_upward_branch_first_then_the_same_two_way_sweep(system):
     """study.sweep_stages (what the study explorer draws first, then completes): the branch swept up, then
-    exactly speed_sweep's two-way result, its upward branch not solved again; bad input raises at once."""
+    the two-way result (and the seeded search's, where it finds more), the last exactly speed_sweep's, its
+    upward branch not solved again; bad input raises at once."""
     from gearlib.study import sweep_stages
 
     speeds = np.linspace(4000, 8000, 24)
@@ -408,8 +413,11 @@ def test_sweep_stages_give_the_upward_branch_first_then_the_same_two_way_sweep(s
     upward = next(stages)
     assert upward.direction == "up" and upward.complete
     both = next(stages)
-    with pytest.raises(StopIteration):
-        next(stages)
+    rest = list(stages)  # the seeded search's result, where it finds further branches
+    assert len(rest) <= 1
+    if rest:
+        assert rest[0].others and not both.others
+        both = rest[0]
     reference = speed_sweep(system, speeds)
     assert both.direction == "both" and both.bands == reference.bands
     np.testing.assert_array_equal(both.dynamic_factor, reference.dynamic_factor)
