@@ -1206,8 +1206,10 @@ def draw_branches(ax, sweep, color="C0", label="gearlib", lw=2.0, separation=Tru
 
     The branch swept up is drawn in ``ls`` (solid); where the branch swept
     down differs from it (a band of coexisting solutions) that one is drawn
-    dashed, in ``down_color``; each jump is a vertical arrow from the
-    branch's last dynamic factor to the one it lands on.  A one-direction
+    dashed, in ``down_color``; each branch neither run reaches
+    (:attr:`gearlib.study.SweepResult.others`, found from seeded starts) is
+    dotted; each jump is a vertical arrow from the branch's last dynamic
+    factor to the one it lands on.  A one-direction
     sweep is one line.  With ``separation``, a tick along the bottom marks
     each speed where the teeth separate (on the envelope).
     """
@@ -1218,10 +1220,13 @@ def draw_branches(ax, sweep, color="C0", label="gearlib", lw=2.0, separation=Tru
         ax.plot(speed, sweep.dynamic_factor[order], color=color, lw=lw, ls=ls, label=label)
     else:
         ax.plot(speed, sweep.up.dynamic_factor[order], color=color, lw=lw, ls=ls, label=f"{label}, swept up")
-        apart = sweep.coexistence[order]
+        apart = sweep.runs_differ[order]
         if apart.any():
             ax.plot(speed, np.where(apart, sweep.down.dynamic_factor[order], np.nan), color=down_color, lw=lw, ls="--",
                     label=f"{label}, swept down")
+        for k, other in enumerate(sweep.others):
+            ax.plot(other.speed_rpm, np.where(other.converged & other.stable, other.dynamic_factor, np.nan), color=down_color,
+                    lw=0.8 * lw, ls=":", label=f"{label}, other stable branch" if k == 0 else None)
         for jump in sweep.jumps:
             ax.annotate("", xy=(jump.speed_rpm, jump.dynamic_factor_after), xytext=(jump.speed_rpm, jump.dynamic_factor_before),
                         arrowprops=dict(arrowstyle="-|>", color=color if jump.direction == "up" else down_color, lw=1.0, shrinkA=0, shrinkB=0))
@@ -1585,7 +1590,7 @@ def _sweep_curves(ax, sweeps: dict, speed_range=None):
     for k, (label, sweep) in enumerate(sweeps.items()):
         color = f"C{k}"
         ax.plot(sweep.speed_rpm, sweep.dynamic_factor, color=color, lw=1.8, label=f"{label} (envelope)")
-        if sweep.up is not None and np.any(sweep.coexistence):
+        if sweep.up is not None and np.any(sweep.runs_differ | (sweep.branch == "seeded")):
             ax.plot(sweep.speed_rpm, sweep.up.dynamic_factor, color=color, lw=1.0, ls="--", label=f"{label}, swept up")
     if speed_range is not None:
         ax.axvspan(*speed_range, color="0.92", zorder=0, label="operating range")

@@ -194,13 +194,15 @@ class SweepResult:
         """Speeds where two different periodic solutions coexist: both branches converged and
         stable, their dynamic factors more than :data:`COEXISTENCE_TOLERANCE` apart (relative);
         or a seeded branch (:attr:`others`) holds a stable solution there."""
-        coexisting = self._up_down_coexistence()
+        coexisting = self.runs_differ
         for other in self.others:
             coexisting = coexisting | (np.isin(self.speed_rpm, other.speed_rpm[other.converged & other.stable]))
         return coexisting
 
-    def _up_down_coexistence(self) -> np.ndarray:
-        """:attr:`coexistence` of the two continuations alone."""
+    @property
+    def runs_differ(self) -> np.ndarray:
+        """Speeds where the runs up and down end on different stable solutions: :attr:`coexistence`
+        of the two continuations alone (the bands of :attr:`jumps`)."""
         if self.up is None or self.down is None:
             return np.zeros(self.speed_rpm.size, dtype=bool)
         up, down = self.up, self.down
@@ -233,7 +235,7 @@ class SweepResult:
         if self.up is None or self.down is None:
             return []
         order = np.argsort(self.speed_rpm, kind="stable")
-        both, speed = self._up_down_coexistence()[order], self.speed_rpm[order]
+        both, speed = self.runs_differ[order], self.speed_rpm[order]
         up, down = self.up.dynamic_factor[order], self.down.dynamic_factor[order]
         jumps = []
         for k in range(speed.size - 1):
