@@ -737,7 +737,41 @@ def solutions_at(system: GearSystem, speed_rpm: float, *, from_static=None, **so
                                     for r in found):
             found.append(reached)
             others.append((reached, f"sweeping {name} from {factor * speed_rpm:.0f} rpm"))
+    for response, name in _seeded_solutions(system, float(speed_rpm), [r for r in found if r.periodic], solver_options):
+        if all(abs(response.dynamic_factor - r.dynamic_factor) > COEXISTENCE_TOLERANCE * max(response.dynamic_factor, r.dynamic_factor)
+               for r in found):
+            found.append(response)
+            others.append((response, f"from a seeded start ({name})"))
     return Solutions(from_static, tuple(others))
+
+
+def _seeded_solutions(system, rpm: float, reached: list, solver_options) -> list:
+    """The stable orbits at ``rpm`` reached from :func:`seed_states` that are not in ``reached``: ``[(response, seed name), ...]``.
+
+    Each seed is advanced :data:`SEED_SCREEN_PERIODS` periods; one that is
+    not then within :data:`SEED_SETTLED_DISTANCE` of an orbit known here is
+    solved (Newton on the period map), and kept where its orbit is stable
+    and new (:data:`SAME_ORBIT_DISTANCE`).  ``reached`` is not changed.
+    """
+    from .dynamics.periodic import settled_states
+
+    def near(state, orbits, distance):
+        return any(_state_distance(system, state, orbit.initial_state, rpm) < distance for orbit in orbits)
+
+    known, new = list(reached), []
+    seeds = seed_states(system, rpm)
+    with warnings.catch_warnings(), _one_blas_thread():
+        warnings.simplefilter("ignore", ConvergenceWarning)
+        screened = settled_states(system, rpm, [state for state, _ in seeds], SEED_SCREEN_PERIODS,
+                                  orbits=[r.initial_state for r in known], distance=SEED_SETTLED_DISTANCE)
+        for (_, name), state in zip(seeds, screened):
+            if state is None or near(state, known, SEED_SETTLED_DISTANCE):
+                continue
+            found = steady_state(system, rpm, initial_state=state, **{"settling_periods": 0, **solver_options})
+            if found.periodic and not near(found.initial_state, known, SAME_ORBIT_DISTANCE):
+                known.append(found)
+                new.append((found, name))
+    return new
 
 
 CONTINUATION_DISTANCE = 0.5
@@ -906,8 +940,6 @@ def _seeded_branches(system, speeds, known: list, solver_options) -> list:
     (:func:`_continued`) until its branch ends (a fold) or joins a branch
     already known.  Returns one ``{index: response}`` per new branch.
     """
-    from .dynamics.periodic import settled_states
-
     ascending = np.argsort(speeds, kind="stable")
     branches = []
 
@@ -922,15 +954,7 @@ def _seeded_branches(system, speeds, known: list, solver_options) -> list:
         if from_static is None:
             from_static = _solved(system, rpm, None, batched, solver_options)
         reached = [from_static] if from_static.periodic else []
-        starts = [state for state, _name in seed_states(system, rpm)]
-        for screened in settled_states(system, rpm, starts, SEED_SCREEN_PERIODS, orbits=[r.initial_state for r in reached],
-                                       distance=SEED_SETTLED_DISTANCE):
-            if screened is None or near(screened, reached, rpm, SEED_SETTLED_DISTANCE):
-                continue
-            found = steady_state(system, rpm, initial_state=screened, **{"settling_periods": 0, **solver_options})
-            if not found.periodic or near(found.initial_state, reached, rpm, SAME_ORBIT_DISTANCE):
-                continue
-            reached.append(found)
+        for found, _name in _seeded_solutions(system, rpm, reached, solver_options):
             branch = {}
             above = ascending[speeds[ascending] >= rpm]
             below = ascending[speeds[ascending] < rpm][::-1]
