@@ -129,6 +129,13 @@ class SweepResult:
         takes them into account.
     envelope_branch : ndarray of str or None
         For a ``"both"`` sweep, :attr:`branch` as the envelope was formed.
+    back_side_contact : ndarray of bool, shape (s,), or None
+        Whether the back flanks strike at each speed (a rattle across the
+        backlash).
+    continued : ndarray of bool, shape (s,), or None
+        For a one-direction run: whether each speed's solution was reached
+        by continuing the solution at the speed before it in the run's
+        order (False at the first speed and after a jump).
     initial_state : ndarray, shape (s, 7), or None
         Each speed's periodic state ``[y, y', 1]`` at the start of a mesh
         period (:attr:`DynamicResponse.initial_state`): a start for a
@@ -153,6 +160,8 @@ class SweepResult:
     initial_state: np.ndarray | None = field(default=None, repr=False)
     others: tuple = field(default=(), repr=False)
     envelope_branch: np.ndarray | None = field(default=None, repr=False)
+    back_side_contact: np.ndarray | None = field(default=None, repr=False)
+    continued: np.ndarray | None = field(default=None, repr=False)
 
     @property
     def dynamic_factor_up(self) -> np.ndarray | None:
@@ -403,6 +412,91 @@ def find_resonance_peaks(speed_rpm, dynamic_factor, prominence: float = 0.02) ->
     return peaks
 
 
+def contact_losses(separation) -> int:
+    """How many times the drive flanks let go in one mesh period: the runs of separated intervals, around the cycle.
+
+    Parameters
+    ----------
+    separation : array_like of bool, shape (n,)
+        Where the teeth separate over one mesh period
+        (:attr:`gearlib.dynamics.DynamicResponse.separation`).
+    """
+    apart = np.asarray(separation, dtype=bool)
+    if apart.all():
+        return 1
+    return int(np.count_nonzero(apart & ~np.roll(apart, 1)))
+
+
+def branch_table(sweep: SweepResult, critical_speed_rpm: float) -> pd.DataFrame:
+    """One row per stable branch of a two-way ``sweep`` other than the run-up's: where it lies and where it comes from.
+
+    The pieces of the run-down's branch where it differs from the run-up's
+    (:attr:`SweepResult.runs_differ`, ``found_by`` "swept down") and the
+    branches found from seeded starts (:attr:`SweepResult.others`,
+    "seeded").  A branch that separating teeth bend down from a resonance
+    lies below it: the ``harmonic`` is the ``k`` of the mode's critical
+    speed over ``k`` (the ``k``-th harmonic of the mesh stiffness meeting
+    the mode's natural frequency) next above the branch's highest speed, 0
+    for a branch that reaches above the critical speed itself.
+
+    Parameters
+    ----------
+    sweep : SweepResult
+    critical_speed_rpm : float
+        The mode's critical speed, e.g. the mesh mode's
+        (``system.modal().critical_speeds[-1]``). [rpm]
+
+    Returns
+    -------
+    pandas.DataFrame
+        ``found_by``, ``speed_min_rpm``, ``speed_max_rpm``,
+        ``peak_dynamic_factor``, ``peak_speed_rpm``, ``harmonic``,
+        ``back_side_contact`` (the back flanks strike somewhere on it) and
+        ``contact_losses`` (per mesh period at its peak,
+        :func:`contact_losses`), highest peak first.
+    """
+    pieces = []
+    if sweep.down is not None:
+        order = np.argsort(sweep.speed_rpm, kind="stable")
+        differ = sweep.runs_differ[order]
+        # swept down, the run reaches each speed from the one above it; where it jumped to get there, a new piece begins
+        jumped = np.zeros(differ.size, dtype=bool) if sweep.down.continued is None else ~sweep.down.continued[order]
+        piece = []
+        for k in range(differ.size):
+            if piece and (not differ[k] or jumped[k - 1]):
+                pieces.append(("swept down", _rows(sweep.down, order[piece])))
+                piece = []
+            if differ[k]:
+                piece.append(k)
+        if piece:
+            pieces.append(("swept down", _rows(sweep.down, order[piece])))
+    pieces += [("seeded", other) for other in sweep.others]
+    rows = []
+    for found_by, branch in pieces:
+        k = int(np.argmax(branch.dynamic_factor))
+        top = float(branch.speed_rpm.max())
+        rows.append({
+            "found_by": found_by,
+            "speed_min_rpm": float(branch.speed_rpm.min()),
+            "speed_max_rpm": top,
+            "peak_dynamic_factor": float(branch.dynamic_factor[k]),
+            "peak_speed_rpm": float(branch.speed_rpm[k]),
+            "harmonic": int(critical_speed_rpm // top) if top < critical_speed_rpm else 0,
+            "back_side_contact": bool(branch.back_side_contact is not None and branch.back_side_contact.any()),
+            "contact_losses": contact_losses(branch.separation[k]),
+        })
+    columns = ["found_by", "speed_min_rpm", "speed_max_rpm", "peak_dynamic_factor", "peak_speed_rpm", "harmonic", "back_side_contact",
+               "contact_losses"]
+    table = pd.DataFrame(rows, columns=columns)
+    return table.sort_values("peak_dynamic_factor", ascending=False, ignore_index=True)
+
+
+def _rows(sweep: SweepResult, indices) -> SweepResult:
+    """The one-direction ``sweep`` at ``indices`` only."""
+    picked = {name: getattr(sweep, name)[indices] for name in ENVELOPE_FIELDS + ("speed_rpm",) if getattr(sweep, name) is not None}
+    return dataclasses.replace(sweep, **picked)
+
+
 def check_speeds(speed_min: float, speed_max: float, points: int) -> np.ndarray:
     """Evenly spaced speeds, with clear errors for a bad range. [rpm]"""
     if not (np.isfinite(speed_min) and speed_min > 0):
@@ -533,8 +627,9 @@ def _stages(system, speeds, direction, progress, label, solver_options):
                     yield _sweep_result(responses, label, name, complete=False)
                     return
                 break  # the second branch, cut short: the first alone
-            by_index[name] = [responses[k] for k in np.argsort(orders[name])]
-            branches[name] = _sweep_result(by_index[name], label, name)
+            back = np.argsort(orders[name])
+            by_index[name] = [responses[k] for k in back]
+            branches[name] = dataclasses.replace(_sweep_result(by_index[name], label, name), continued=np.array(continued, dtype=bool)[back])
             if direction == "both" and name == "up":
                 yield branches[name]
         if len(branches) == 2:
@@ -1049,6 +1144,7 @@ def _sweep_result(responses, label, direction, complete=True) -> SweepResult:
         label=label,
         direction=direction,
         initial_state=np.array([r.initial_state for r in responses]),
+        back_side_contact=np.array([bool(r.back_side_contact) for r in responses]),
     )
 
 
@@ -1069,8 +1165,7 @@ def _envelope(up: SweepResult, down: SweepResult, label: str, others=()) -> Swee
     result = _two_way(up, down, label)
     if not others:
         return result
-    rows = {name: getattr(result, name).copy() for name in ("dynamic_factor", "dynamic_load", "tooth_load", "separation", "converged",
-                                                           "stable", "initial_state") if getattr(result, name) is not None}
+    rows = {name: getattr(result, name).copy() for name in ENVELOPE_FIELDS if getattr(result, name) is not None}
     branch = np.array(result.branch, dtype=object)
     for indices, other in others:
         for k, i in enumerate(indices):
@@ -1087,25 +1182,18 @@ def _envelope(up: SweepResult, down: SweepResult, label: str, others=()) -> Swee
 def _two_way(up: SweepResult, down: SweepResult, label: str) -> SweepResult:
     """:func:`_envelope` of the two continuations alone."""
     take_down = _takes_down(up, down)
+
     def pick(a, b):
         if a is None or b is None:
             return None
         mask = take_down.reshape((-1,) + (1,) * (np.ndim(a) - 1))
         return np.where(mask, b, a)
-    return dataclasses.replace(
-        up,
-        dynamic_factor=pick(up.dynamic_factor, down.dynamic_factor),
-        dynamic_load=pick(up.dynamic_load, down.dynamic_load),
-        tooth_load=pick(up.tooth_load, down.tooth_load),
-        separation=pick(up.separation, down.separation),
-        converged=pick(up.converged, down.converged),
-        stable=pick(up.stable, down.stable),
-        initial_state=pick(up.initial_state, down.initial_state),
-        label=label,
-        direction="both",
-        up=up,
-        down=down,
-    )
+    return dataclasses.replace(up, **{name: pick(getattr(up, name), getattr(down, name)) for name in ENVELOPE_FIELDS},
+                               label=label, direction="both", up=up, down=down)
+
+
+ENVELOPE_FIELDS = ("dynamic_factor", "dynamic_load", "tooth_load", "separation", "converged", "stable", "initial_state", "back_side_contact")
+"""The :class:`SweepResult` arrays an envelope takes, speed by speed, from the branch it picks."""
 
 
 def vary(case, parameter: str, value: float):
