@@ -166,6 +166,18 @@ EIGEN_RECONSTRUCTION_TOLERANCE = 1e-10
 eigendecomposition for the batched linear solve to use it; beyond it (a nearly
 defective generator) the solve falls back to matrix exponentials. [-]"""
 
+ATTRACTOR_SETTLING_PERIODS = 2000
+"""Most mesh periods :func:`attractor_response` iterates the period map to let the motion settle on its
+attractor before it gives up on a periodic orbit.  From the static state the relieved nasa-baseline of
+benchmarks/bench_pair_contact.py reaches its period-2 orbit within 1 % in 117 to 554 periods at
+15200-16500 rpm, where the period-1 orbit's critical multiplier is only 1.006-1.034 in modulus. [-]"""
+ATTRACTOR_CHECK_PERIODS = 20
+"""Mesh periods between :func:`attractor_response`'s checks whether the motion repeats after ``k`` periods. [-]"""
+ATTRACTOR_RECORDED_PERIODS = 100
+"""Mesh periods :func:`attractor_response` records for a motion that is not periodic (its envelope). [-]"""
+MAX_PERIOD_MULTIPLE = 8
+"""Largest ``max_period_multiple`` :func:`attractor_response` accepts: orbits of up to this many mesh periods. [-]"""
+
 # The submodules, after the settings (they import this package).
 from .contact import BACK_SIDE, CONTACT, SEPARATED, X  # noqa: E402
 from .system import (GearSystem, MeshStiffnessCurve, equivalent_mass, friction_factors, mesh_damping, pair_friction_factors,  # noqa: E402
@@ -174,6 +186,7 @@ from .response import DynamicResponse  # noqa: E402
 from .propagation import _one_blas_thread, linear_steady_states  # noqa: E402
 from .periodic import ConvergenceWarning, _solve_or_least_squares, steady_state  # noqa: E402
 from .reference import reference_response  # noqa: E402
+from .attractor import BifurcationDiagram, attractor_response, bifurcation_diagram, bifurcation_type  # noqa: E402
 
 # The public names, in the order of the original single module (autodoc documents
 # them in this order; those without a docstring are left out of the page).
@@ -212,4 +225,12 @@ __all__ = [
     "DynamicResponse",
     "steady_state",
     "reference_response",
+    "ATTRACTOR_SETTLING_PERIODS",
+    "ATTRACTOR_CHECK_PERIODS",
+    "ATTRACTOR_RECORDED_PERIODS",
+    "MAX_PERIOD_MULTIPLE",
+    "bifurcation_type",
+    "attractor_response",
+    "BifurcationDiagram",
+    "bifurcation_diagram",
 ]

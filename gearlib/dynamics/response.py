@@ -11,10 +11,24 @@ from .contact import X
 from .kernel import response_fields
 from .system import _kept_on
 
+NOT_PERIODIC = "not periodic"
+"""``DynamicResponse.response_type`` of a recorded attractor that is no periodic orbit found."""
+
 
 @dataclass(frozen=True)
 class DynamicResponse:
-    """Periodic steady-state response at one speed.
+    """Steady-state response at one speed: a periodic orbit of one or more mesh periods, or a recorded attractor.
+
+    :func:`gearlib.dynamics.steady_state` gives a period-1 orbit (the mesh
+    period).  :func:`gearlib.dynamics.attractor_response` gives what the
+    gears settle on where that orbit is unstable: a period-k orbit
+    (``response_type`` ``"period-k"``) or, failing every k, the envelope of
+    a long recorded stretch (``"not periodic"``).  Over k periods (or the
+    recorded stretch) the per-position fields (``dynamic_load``,
+    ``pair_load``, ``separation``, ``tooth_load``, ``tooth_separation``) are
+    envelopes: at each contact position the largest load (any separation)
+    over the periods; ``time``, ``load_samples`` and ``deflection_samples``
+    run over all of them, one after the other.
 
     Attributes
     ----------
@@ -30,13 +44,16 @@ class DynamicResponse:
         stiffness steps to the next value.  At low speed this is the static
         load sharing; the force right after a step carries the step's
         impulse (see ``peak_factor``). [N]
-    time : ndarray, shape (n m,)
-        Sample times over one mesh period. [s]
-    load_samples, deflection_samples : ndarray, shape (n m,)
-        Mesh force [N] and mesh deflection ``x`` [m] at every substep.
+    time : ndarray, shape (k n m,)
+        Sample times over the ``k`` mesh periods of the response
+        (``period_multiple``; one for a period-1 orbit), from the start of
+        its first period. [s]
+    load_samples, deflection_samples : ndarray, shape (k n m,)
+        Mesh force [N] and mesh deflection ``x`` [m] at every substep of those periods.
     dynamic_factor : float
         Largest dynamic load over the contact positions divided by the
-        static load (the report's definition, §III.3.1). [-]
+        static load (the report's definition, §III.3.1); over every period
+        of a period-k orbit or of a recorded attractor. [-]
     peak_factor : float
         Largest mesh force at any substep, step instants included, over the
         static load. [-]
@@ -74,6 +91,26 @@ class DynamicResponse:
         ``"shooting"`` or ``"report"``.
     substeps : int
         Substeps per interval.
+    initial_state : ndarray, shape (7,)
+        The state ``[y, y', 1]`` at the start of the (first) period.
+    response_type : str
+        ``"period-1"`` (the mesh period), ``"period-k"`` for an orbit of
+        ``k`` mesh periods (``"period-2"``, ...), or ``"not periodic"``: no
+        periodic orbit of up to the ``k`` tried was found stable and the
+        fields are the envelope of a recorded stretch (quasi-periodic or
+        chaotic motion).
+    period_multiple : int
+        ``k``: mesh periods of the orbit, or the mesh periods recorded for
+        ``"not periodic"``. [-]
+    largest_multiplier : float or None
+        Largest Floquet multiplier ``|lambda|`` of the ``k``-period map of the
+        orbit, where it was computed (:func:`gearlib.dynamics.attractor_response`);
+        None where it was not (a solve proves stability with a cheaper bound). [-]
+    bifurcation : str or None
+        How the period-1 orbit at this speed lost stability, from its
+        critical Floquet multiplier (:func:`gearlib.dynamics.bifurcation_type`):
+        ``"fold"`` (through +1), ``"period doubling"`` (through -1) or
+        ``"torus"`` (a complex pair); None where it is stable or was not examined.
     """
 
     speed_rpm: float
@@ -99,11 +136,33 @@ class DynamicResponse:
     substeps: int
     initial_state: np.ndarray = field(repr=False)
     pair_load: np.ndarray = field(default=None, repr=False)
+    response_type: str = "period-1"
+    period_multiple: int = 1
+    largest_multiplier: float | None = None
+    bifurcation: str | None = None
 
     @property
     def periodic(self) -> bool:
-        """Converged and stable: a response periodic with the mesh period."""
+        """Converged and stable: a stable periodic orbit (of ``period_multiple`` mesh periods; one from
+        :func:`gearlib.dynamics.steady_state`)."""
         return self.converged and self.stable
+
+    @property
+    def attracting(self) -> bool:
+        """Whether this is the motion the gears settle on: a converged and stable orbit of any ``k`` mesh
+        periods, or a recorded non-periodic attractor (``response_type`` ``"not periodic"``)."""
+        return (self.converged and self.stable) or self.response_type == NOT_PERIODIC
+
+    def motion_summary(self) -> str:
+        """One line saying what kind of motion this is and its dynamic factor, e.g.
+        ``"period-2 orbit (stable; the period-1 orbit is unstable: period doubling): dynamic factor 3.354"``."""
+        lost = "" if self.bifurcation is None else f"; the period-1 orbit is unstable: {self.bifurcation}"
+        if self.response_type == NOT_PERIODIC:
+            kind = f"not periodic: envelope of {self.period_multiple} recorded mesh periods{lost}"
+        else:
+            state = ("stable" if self.stable else "UNSTABLE") if self.converged else "NOT CONVERGED"
+            kind = f"{self.response_type} orbit ({state}{lost})"
+        return f"{kind}: dynamic factor {self.dynamic_factor:.4g}"
 
     def to_dict(self) -> dict:
         """The JSON ``response`` object (SI, units in the keys)."""
@@ -111,12 +170,18 @@ class DynamicResponse:
             "speed_rpm": self.speed_rpm,
             "static_load_N": self.static_load,
             "dynamic_factor": self.dynamic_factor,
-            "dynamic_factor_definition": "largest total dynamic mesh force over the contact positions of one mesh period / static load along the line of action",
+            "dynamic_factor_definition": ("largest total dynamic mesh force over the contact positions of one mesh period (of every "
+                                          "period of a period-k orbit or of a recorded non-periodic response) / static load along the "
+                                          "line of action"),
             "peak_factor": self.peak_factor,
             "separation": bool(self.separated),
             "back_side_contact": bool(self.back_side_contact),
             "converged": bool(self.converged),
             "stable": bool(self.stable),
+            "response_type": self.response_type,
+            "period_multiple": int(self.period_multiple),
+            "largest_floquet_multiplier": None if self.largest_multiplier is None else float(self.largest_multiplier),
+            "bifurcation": self.bifurcation,
             "iterations": int(self.iterations),
             "residual": float(self.residual),
             "roll_angle_deg": None if self.roll_angle is None else np.degrees(self.roll_angle).tolist(),
