@@ -185,7 +185,7 @@ from .system import (GearSystem, MeshStiffnessCurve, equivalent_mass, friction_f
 from .response import DynamicResponse  # noqa: E402
 from .propagation import _one_blas_thread, linear_steady_states  # noqa: E402
 from .periodic import ConvergenceWarning, _solve_or_least_squares, steady_state  # noqa: E402
-from .reference import reference_response  # noqa: E402
+from .reference import ReferenceMotion, reference_motion, reference_response  # noqa: E402
 from .attractor import BifurcationDiagram, attractor_response, bifurcation_diagram, bifurcation_type  # noqa: E402
 
 # The public names, in the order of the original single module (autodoc documents
@@ -225,6 +225,8 @@ __all__ = [
     "DynamicResponse",
     "steady_state",
     "reference_response",
+    "ReferenceMotion",
+    "reference_motion",
     "ATTRACTOR_SETTLING_PERIODS",
     "ATTRACTOR_CHECK_PERIODS",
     "ATTRACTOR_RECORDED_PERIODS",
