@@ -186,7 +186,8 @@ from .response import DynamicResponse  # noqa: E402
 from .propagation import _one_blas_thread, linear_steady_states  # noqa: E402
 from .periodic import ConvergenceWarning, _solve_or_least_squares, steady_state  # noqa: E402
 from .reference import ReferenceMotion, reference_motion, reference_response  # noqa: E402
-from .attractor import BifurcationDiagram, attractor_response, bifurcation_diagram, bifurcation_type  # noqa: E402
+from .attractor import (BifurcationDiagram, attractor_response, bifurcation_diagram, bifurcation_type, loaded_pairs,  # noqa: E402
+                        periodic_orbit)
 
 # The public names, in the order of the original single module (autodoc documents
 # them in this order; those without a docstring are left out of the page).
@@ -233,6 +234,8 @@ __all__ = [
     "MAX_PERIOD_MULTIPLE",
     "bifurcation_type",
     "attractor_response",
+    "periodic_orbit",
+    "loaded_pairs",
     "BifurcationDiagram",
     "bifurcation_diagram",
 ]

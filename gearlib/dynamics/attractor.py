@@ -41,7 +41,7 @@ import numpy as np
 from numba import njit
 
 from .. import dynamics  # the package: its module settings are read at call time
-from .contact import X
+from .contact import X, static_contact
 from .kernel import _pair_force, period_map, shoot, spectral_radius_bound
 from .periodic import (LINE_SEARCH_HALVINGS, MULTIPLIER_BOUND_MARGIN, MULTIPLIER_BOUND_SQUARINGS, ConvergenceWarning, _accepted_residual,
                        _largest_multiplier, _rescaled, steady_state)
@@ -121,6 +121,21 @@ def bifurcation_type(multiplier: complex) -> str:
     if abs(value.imag) > COMPLEX_MULTIPLIER_TOLERANCE * modulus:
         return "torus"
     return "period doubling" if value.real < 0 else "fold"
+
+
+def loaded_pairs(system: GearSystem) -> np.ndarray:
+    """Which tooth pairs carry the static load in each interval, shape (P, n) of bool.
+
+    The static limit of the contact law (:func:`gearlib.dynamics.contact.static_contact`):
+    a relieved pair whose separation exceeds the loaded static deflection
+    carries nothing.  ``where(loaded_pairs(s), s.mesh.contact_stiffness, 0).sum(axis=0)``
+    is then the stiffness the static load meets in each interval; its mean
+    in :meth:`GearSystem.modal` gives the mesh mode about which a relieved
+    mesh vibrates, and twice its critical speed is where the principal
+    parametric resonance of the mesh stiffness lies.
+    """
+    _, load = static_contact(system.mesh.contact_stiffness, system.mesh.contact_separation, system.transmitted_load)
+    return load > 0
 
 
 def period_label(k: int) -> str:
@@ -403,18 +418,11 @@ def attractor_response(system: GearSystem, speed_rpm: float, *, initial_state=No
         substeps.
     """
     _check_speed(speed_rpm)
-    if isinstance(max_period_multiple, bool) or not isinstance(max_period_multiple, (int, np.integer)) \
-            or not 1 <= max_period_multiple <= dynamics.MAX_PERIOD_MULTIPLE:
-        raise ValueError(f"max_period_multiple must be a whole number from 1 to {dynamics.MAX_PERIOD_MULTIPLE} "
-                         f"(gearlib.dynamics.MAX_PERIOD_MULTIPLE); got {max_period_multiple!r}")
+    _check_multiple("max_period_multiple", max_period_multiple)
     unknown = sorted(set(solver_options) - set(_SOLVER_OPTIONS))
     if unknown:
         raise ValueError(f"solver_options must be options of steady_state ({', '.join(_SOLVER_OPTIONS)}); got {', '.join(unknown)}")
-    start = None
-    if initial_state is not None:
-        start = np.array(initial_state, dtype=float)
-        if start.shape != (7,) or not np.all(np.isfinite(start)) or start[6] != 1.0:
-            raise ValueError(f"initial_state must be 7 finite values ending in 1 (a DynamicResponse.initial_state); got {initial_state!r}")
+    start = _checked_state(initial_state)
     if orbit is None:
         with warnings.catch_warnings():
             warnings.simplefilter("ignore", ConvergenceWarning)  # an unstable or unconverged orbit is what is handled here
@@ -427,11 +435,7 @@ def attractor_response(system: GearSystem, speed_rpm: float, *, initial_state=No
     m = int(orbit.substeps)
     n = system.mesh.intervals
     tolerance = float(solver_options.get("tolerance", inspect.signature(steady_state).parameters["tolerance"].default))
-    load_scale = _load_scale(system)
-    solved = system
-    if load_scale != 1.0:
-        solved = dataclasses.replace(system, transmitted_load=system.transmitted_load / load_scale, backlash=system.backlash / load_scale,
-                                     mesh=system.mesh.scaled(1.0 / load_scale))
+    load_scale, solved = _load_scaled(system)
     period = system.mesh_period(speed_rpm)
     props = _Propagators(solved, period / (n * m), budget=dynamics.MAX_SUBSTEP_EVALUATIONS)
     scale = np.concatenate([_scale(solved, speed_rpm), [1.0]])
@@ -471,11 +475,130 @@ def attractor_response(system: GearSystem, speed_rpm: float, *, initial_state=No
             f"({dynamics.ATTRACTOR_SETTLING_PERIODS}), ATTRACTOR_RECORDED_PERIODS ({dynamics.ATTRACTOR_RECORDED_PERIODS}) or "
             f"max_period_multiple ({max_period_multiple}), or raise the cap"
         ) from None
+    return _finished(response, load_scale, system, speed_rpm)
+
+
+def periodic_orbit(system: GearSystem, speed_rpm: float, *, period_multiple: int = 2, initial_state=None, settling_periods: int = 0,
+                   substeps: int | None = None, tolerance: float = 1e-10) -> DynamicResponse:
+    """One orbit of ``period_multiple`` mesh periods, by Newton's method on the ``k``-fold period map from a given state.
+
+    Where :func:`attractor_response` looks for what the gears settle on,
+    this solves for the orbit next to ``initial_state`` whatever its
+    stability: to follow a period-k branch from speed to speed (each
+    speed started from the previous one's ``initial_state``), also where
+    it coexists with a stable period-1 orbit.  The orbit's own period may
+    divide ``period_multiple`` (Newton on the 2-fold map also converges on
+    period-1 orbits): ``response_type`` and ``period_multiple`` of the result
+    say which it is.
+
+    Parameters
+    ----------
+    system : GearSystem
+        The system.
+    speed_rpm : float
+        Pinion speed, ``> 0``. [rpm]
+    period_multiple : int
+        ``k``, from 1 to :data:`gearlib.dynamics.MAX_PERIOD_MULTIPLE`. [-]
+    initial_state : array_like or None
+        The start ``[y, y', 1]`` (e.g. a nearby speed's period-k
+        :attr:`DynamicResponse.initial_state`, or a
+        :attr:`BifurcationDiagram.end_state`); default the static state.
+    settling_periods : int
+        Plain ``k``-fold maps before Newton, from 0 to
+        :data:`gearlib.dynamics.ATTRACTOR_SETTLING_PERIODS`. [-]
+    substeps : int or None
+        Substeps per interval; default :meth:`GearSystem.substeps`.
+    tolerance : float
+        Relative periodicity tolerance, ``> 0`` (as :func:`gearlib.dynamics.steady_state`'s). [-]
+
+    Returns
+    -------
+    DynamicResponse
+        Over the orbit's ``k`` periods (envelopes, see :class:`DynamicResponse`),
+        with ``converged``, ``stable`` and ``largest_multiplier`` of its ``k``-fold map.
+
+    Raises
+    ------
+    ValueError
+        For bad arguments, and when the solve would advance more than
+        :data:`gearlib.dynamics.MAX_SUBSTEP_EVALUATIONS` substeps.
+    """
+    _check_speed(speed_rpm)
+    _check_multiple("period_multiple", period_multiple)
+    if isinstance(settling_periods, bool) or not isinstance(settling_periods, (int, np.integer)) \
+            or not 0 <= settling_periods <= dynamics.ATTRACTOR_SETTLING_PERIODS:
+        raise ValueError(f"settling_periods must be a whole number from 0 to {dynamics.ATTRACTOR_SETTLING_PERIODS} "
+                         f"(gearlib.dynamics.ATTRACTOR_SETTLING_PERIODS); got {settling_periods!r}")
+    if not (isinstance(tolerance, (int, float, np.integer, np.floating)) and math.isfinite(tolerance) and tolerance > 0):
+        raise ValueError(f"tolerance must be finite and > 0; got {tolerance!r}")
+    if substeps is None:
+        m = system.substeps(speed_rpm)
+    else:
+        if isinstance(substeps, bool) or not isinstance(substeps, (int, np.integer)) or not 1 <= substeps <= dynamics.MAX_SUBSTEPS_PER_INTERVAL:
+            raise ValueError(f"substeps must be a whole number from 1 to {dynamics.MAX_SUBSTEPS_PER_INTERVAL} "
+                             f"(gearlib.dynamics.MAX_SUBSTEPS_PER_INTERVAL); got {substeps!r}")
+        m = int(substeps)
+    start = _checked_state(initial_state)
+    n = system.mesh.intervals
+    load_scale, solved = _load_scaled(system)
+    period = system.mesh_period(speed_rpm)
+    props = _Propagators(solved, period / (n * m), budget=dynamics.MAX_SUBSTEP_EVALUATIONS)
+    scale = np.concatenate([_scale(solved, speed_rpm), [1.0]])
+    z = _static_state(solved) if start is None else _unscaled(start, load_scale)
+    k = int(period_multiple)
+    try:
+        with _one_blas_thread(), np.errstate(over="ignore", invalid="ignore"):
+            if settling_periods:
+                z = _advance(solved, props, z, m, k * settling_periods)[0][-1]
+            z0, iterations, residual, converged, multiplier, own, raw = _k_orbit(solved, props, m, k, z, scale, tolerance)
+            if own != k:
+                multiplier = multiplier ** (own / k)
+                residual = _residual(raw[0][own * n * m], z0, scale)
+            response = _periods_response(solved, speed_rpm, period, m, _split(raw, own, n, m), iterations, residual, converged,
+                                         multiplier < 1.0 + dynamics.STABILITY_TOLERANCE, "shooting", z0, period_label(own), multiplier,
+                                         None)
+    except _WorkCapReached:
+        raise ValueError(
+            f"at {speed_rpm:.4g} rpm the {k}-period orbit's solve gave up after {props.periods} mesh periods of {n} intervals x {m} "
+            f"substeps ({props.work:.3g} substeps advanced; at most {dynamics.MAX_SUBSTEP_EVALUATIONS:.3g}, "
+            f"gearlib.dynamics.MAX_SUBSTEP_EVALUATIONS): lower settling_periods ({settling_periods}) or raise the cap"
+        ) from None
+    return _finished(response, load_scale, system, speed_rpm)
+
+
+def _check_multiple(name: str, value) -> None:
+    if isinstance(value, bool) or not isinstance(value, (int, np.integer)) or not 1 <= value <= dynamics.MAX_PERIOD_MULTIPLE:
+        raise ValueError(f"{name} must be a whole number from 1 to {dynamics.MAX_PERIOD_MULTIPLE} "
+                         f"(gearlib.dynamics.MAX_PERIOD_MULTIPLE); got {value!r}")
+
+
+def _checked_state(initial_state):
+    """``initial_state`` as a float array (7,), or None; a ValueError unless 7 finite values ending in 1."""
+    if initial_state is None:
+        return None
+    start = np.array(initial_state, dtype=float)
+    if start.shape != (7,) or not np.all(np.isfinite(start)) or start[6] != 1.0:
+        raise ValueError(f"initial_state must be 7 finite values ending in 1 (a DynamicResponse.initial_state); got {initial_state!r}")
+    return start
+
+
+def _load_scaled(system: GearSystem):
+    """``(load_scale, solved)``: the power of two the load is divided by and the system solved (itself where 1)."""
+    load_scale = _load_scale(system)
+    if load_scale == 1.0:
+        return load_scale, system
+    return load_scale, dataclasses.replace(system, transmitted_load=system.transmitted_load / load_scale,
+                                           backlash=system.backlash / load_scale, mesh=system.mesh.scaled(1.0 / load_scale))
+
+
+def _finished(response: DynamicResponse, load_scale: float, system: GearSystem, speed_rpm: float) -> DynamicResponse:
+    """``response`` scaled back to the system's load, after a check that it is finite."""
     if load_scale != 1.0:
         response = _rescaled(response, load_scale, system)
     if not (math.isfinite(response.dynamic_factor) and math.isfinite(response.peak_factor)
             and np.all(np.isfinite(response.load_samples)) and np.all(np.isfinite(response.deflection_samples))):
-        raise ValueError(f"at {speed_rpm:.4g} rpm the attractor's dynamic load is not finite (it overflows double precision)")
+        raise ValueError(f"at {speed_rpm:.4g} rpm the dynamic load is not finite (it overflows double precision): the motion "
+                         f"cannot be computed for these values")
     return response
 
 
@@ -592,6 +715,9 @@ class BifurcationDiagram:
         the start of the mesh cycle (pair a at A). [-]
     transient_periods : int
         Mesh periods run at each speed before recording. [-]
+    end_state : ndarray, shape (s, 7)
+        The state ``[y, y', 1]`` at the end of each speed's run (a start for
+        :func:`attractor_response` or :func:`periodic_orbit` on the branch the run followed). [m, m/s, -]
     """
 
     speed_rpm: np.ndarray
@@ -599,6 +725,7 @@ class BifurcationDiagram:
     static_load: float
     phase: float
     transient_periods: int
+    end_state: np.ndarray = dataclasses.field(default=None, repr=False)
 
     @property
     def load_ratio(self) -> np.ndarray:
@@ -674,20 +801,12 @@ def bifurcation_diagram(system: GearSystem, speeds_rpm, *, transient_periods: in
             raise ValueError(f"{name} must be a whole number >= {least}; got {value!r}")
     if isinstance(phase, bool) or not isinstance(phase, (int, float, np.integer, np.floating)) or not 0.0 <= phase < 1.0:
         raise ValueError(f"phase must be a fraction of the mesh period, 0 <= phase < 1; got {phase!r}")
-    load_scale = _load_scale(system)
-    solved = system
-    if load_scale != 1.0:
-        solved = dataclasses.replace(system, transmitted_load=system.transmitted_load / load_scale, backlash=system.backlash / load_scale,
-                                     mesh=system.mesh.scaled(1.0 / load_scale))
-    if initial_state is None:
-        z = _static_state(solved)
-    else:
-        z = np.array(initial_state, dtype=float)
-        if z.shape != (7,) or not np.all(np.isfinite(z)) or z[6] != 1.0:
-            raise ValueError(f"initial_state must be 7 finite values ending in 1 (a DynamicResponse.initial_state); got {initial_state!r}")
-        z = _unscaled(z, load_scale)
+    load_scale, solved = _load_scaled(system)
+    start = _checked_state(initial_state)
+    z = _static_state(solved) if start is None else _unscaled(start, load_scale)
     n = system.mesh.intervals
     loads = np.empty((speeds.size, recorded_periods))
+    ends = np.empty((speeds.size, 7))
     with _one_blas_thread(), np.errstate(over="ignore", invalid="ignore"):
         for s, rpm in enumerate(speeds):
             m = system.substeps(rpm)
@@ -706,5 +825,6 @@ def bifurcation_diagram(system: GearSystem, speeds_rpm, *, transient_periods: in
             if not (np.all(np.isfinite(z)) and np.all(np.isfinite(recorded))):
                 raise ValueError(f"at {rpm:.4g} rpm the motion is not finite (it overflows double precision)")
             loads[s] = recorded * load_scale
+            ends[s] = np.concatenate([z[:6] * load_scale, [1.0]])
     return BifurcationDiagram(speed_rpm=speeds.copy(), load=loads, static_load=float(system.transmitted_load), phase=float(phase),
-                              transient_periods=int(transient_periods))
+                              transient_periods=int(transient_periods), end_state=ends)
