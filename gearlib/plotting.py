@@ -1733,3 +1733,52 @@ def draw_pair_loads(ax, response, static_cycle=None):
     low, high = ax.get_ylim()
     ax.set_ylim(min(0.0, low), high + 0.35 * (high - min(0.0, low)))  # a band above the curves for the legend
     ax.legend(fontsize=FONT_SMALL, loc="upper center", ncol=3)
+
+
+def plot_bifurcation_diagram(diagram, *others, labels=None, unstable_band=None, title: str | None = None) -> Figure:
+    """The bifurcation diagram: the mesh load at one phase of each mesh period after the transient, against speed.
+
+    One dot per speed and recorded period (:func:`gearlib.dynamics.bifurcation_diagram`):
+    a period-1 orbit draws one dot at a speed, a period-2 orbit two, motion
+    that is not periodic a vertical smear.  Beyond the report (which finds
+    one period-1 solution per speed), so in SI speeds and the load ratio.
+
+    Parameters
+    ----------
+    diagram, *others : BifurcationDiagram
+        One or more runs (e.g. a run-up and a run-down), each in its colour.
+    labels : sequence of str or None
+        One per run; default "run-up" or "run-down" from the order of its speeds.
+    unstable_band : tuple of float or None
+        ``(low, high)`` speeds between which no period-1 orbit is stable, shaded. [rpm]
+    title : str or None
+        Default: what the figure shows.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+    """
+    runs = (diagram, *others)
+    if labels is None:
+        labels = [("run-up" if run.speed_rpm[-1] >= run.speed_rpm[0] else "run-down") if run.speed_rpm.size > 1 else "run"
+                  for run in runs]
+    if len(labels) != len(runs):
+        raise ValueError(f"labels must give one label per diagram ({len(runs)}); got {len(labels)}")
+    fig, ax = plt.subplots(figsize=(8, 5.2), layout="constrained")
+    if unstable_band is not None:
+        ax.axvspan(*unstable_band, color="0.88", zorder=0, label="no stable period-1 orbit")
+    styles = ({"marker": "o", "ms": 2.6, "mfc": None}, {"marker": "o", "ms": 6.0, "mfc": "none"}, {"marker": "s", "ms": 4.0, "mfc": "none"},
+              {"marker": "^", "ms": 4.0, "mfc": "none"})
+    for k, (run, label) in enumerate(zip(runs, labels)):
+        style = styles[k % len(styles)]
+        speeds = np.repeat(run.speed_rpm, run.load.shape[1])
+        ax.plot(speeds, run.load_ratio.ravel(), ls="none", marker=style["marker"], ms=style["ms"], mew=0.9, color=f"C{k}",
+                label=label, zorder=2 + len(runs) - k, **({} if style["mfc"] is None else {"mfc": style["mfc"]}))
+    ax.axhline(0.0, color="0.5", lw=0.8, zorder=1)
+    ax.set_xlabel("pinion speed [rpm]")
+    ax.set_ylabel(f"mesh load at phase {runs[0].phase:g} of each mesh period, W/Ws")
+    ax.set_ylim(bottom=min(-0.1, float(min(run.load_ratio.min() for run in runs)) - 0.1))
+    ax.grid(alpha=0.3)
+    fig.legend(*ax.get_legend_handles_labels(), fontsize=FONT_SMALL, loc="outside lower center", ncol=len(runs) + 1, markerscale=1.5)
+    fig.suptitle(title if title is not None else "Bifurcation diagram: the mesh load once a mesh period, after the transient", fontsize=11)
+    return fig

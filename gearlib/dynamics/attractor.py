@@ -219,6 +219,7 @@ def _advance(system, props, z, m, periods, sample=0):
     props.work, props.periods = work, props.periods + loads.size
     if capped:
         raise _WorkCapReached
+    starts[:, 6] = 1.0  # the augmented entry, which the products carry with rounding
     return starts, loads
 
 
@@ -288,6 +289,33 @@ def _k_orbit(system, props, m, k, z, scale, tolerance):
         own = next(d for d in range(1, k + 1) if k % d == 0 and (d == k or _residual(states[d * nm], z0, scale) < MINIMAL_PERIOD_RESIDUAL))
     return z0, iterations_done, residual, converged, float(largest), own, (states, modes, end_states)
 
+
+def _k_orbit_off(system, props, m, k, z, scale, tolerance):
+    """:func:`_k_orbit` from ``z``; where that lands on an unstable orbit of a shorter period ``d`` (``z0``), again from
+    ``z0 + s (z - z0)`` for each ``s`` of :data:`EXTRAPOLATIONS` until one gives a stable orbit of period ``k``.
+
+    Just past a period doubling the period-2 orbit lies close to the unstable period-1 orbit, and the motion
+    approaches it slowly (the critical multiplier is near -1): Newton's method from a state still much nearer
+    the period-1 orbit than the period-2 one converges on the period-1 orbit (for the normal form
+    ``a -> -(1 + mu) a + c a^3`` of the period-2 map's unstable direction, from any amplitude below
+    ``1/sqrt(3)`` of the period-2 orbit's).  Moving the start ``s`` times as far from the period-1 orbit along
+    the motion's own deviation puts it past that.
+    """
+    orbit = _k_orbit(system, props, m, k, z, scale, tolerance)
+    z0, _, _, converged, largest, own, _ = orbit
+    if not (converged and own < k and not largest < 1.0 + dynamics.STABILITY_TOLERANCE):
+        return orbit
+    for factor in EXTRAPOLATIONS:
+        start = z0.copy()
+        start[:6] += factor * (z[:6] - z0[:6])
+        trial = _k_orbit(system, props, m, k, start, scale, tolerance)
+        if _accepted(trial) and trial[5] == k:
+            return trial
+    return orbit
+
+
+EXTRAPOLATIONS = (2.0, 4.0, 8.0, 16.0)
+"""Factors of the deviation from an unstable shorter-period orbit from which :func:`_k_orbit_off` tries again. [-]"""
 
 POLISH_MAPS = 20
 """Plain ``k``-fold period maps between a Newton solve that stalls near its orbit and the next (:func:`_k_orbit`). [-]"""
@@ -577,9 +605,15 @@ def _checked_state(initial_state):
     if initial_state is None:
         return None
     start = np.array(initial_state, dtype=float)
-    if start.shape != (7,) or not np.all(np.isfinite(start)) or start[6] != 1.0:
+    if start.shape != (7,) or not np.all(np.isfinite(start)) or not abs(start[6] - 1.0) <= AUGMENTED_TOLERANCE:
         raise ValueError(f"initial_state must be 7 finite values ending in 1 (a DynamicResponse.initial_state); got {initial_state!r}")
+    start[6] = 1.0
     return start
+
+
+AUGMENTED_TOLERANCE = 1e-9
+"""How far from 1 the last (augmented) entry of a given state may be: the period map carries it with rounding
+(1 +- 1e-15 after thousands of periods); it is set to 1. [-]"""
 
 
 def _load_scaled(system: GearSystem):
@@ -638,7 +672,7 @@ def _settle(system, props, m, z, scale, tolerance, max_multiple):
             k = nearly[0]  # the smallest: its multiples repeat too
             if residuals[k] < min(previous[k], retry_below[k]) and attempts[k] < ATTEMPTS_PER_MULTIPLE:  # closing in on it
                 attempts[k] += 1
-                orbit = _k_orbit(system, props, m, k, z, scale, tolerance)
+                orbit = _k_orbit_off(system, props, m, k, z, scale, tolerance)
                 if _accepted(orbit):
                     return orbit, z
                 # Not there yet (a start near the unstable period-1 orbit, where the motion repeats nearly as well, or
@@ -646,7 +680,7 @@ def _settle(system, props, m, z, scale, tolerance, max_multiple):
                 retry_below[k] = RETRY_FACTOR * residuals[k]
         previous = residuals
     for k in range(1, max_multiple + 1):  # every k once more, from where the iteration ended
-        orbit = _k_orbit(system, props, m, k, z, scale, tolerance)
+        orbit = _k_orbit_off(system, props, m, k, z, scale, tolerance)
         if _accepted(orbit):
             return orbit, z
     return None, z
