@@ -398,3 +398,54 @@ def test_reference_motion_and_distinct_values_bad_arguments(relieved):
     with pytest.raises(ValueError, match="relative_tolerance must be finite and > 0"):
         diagram.distinct_values(0.0)
     assert isinstance(DynamicResponse.attracting, property)
+
+
+# ---------------------------------------------------------------------------
+# Just past a period doubling, and the figure
+# ---------------------------------------------------------------------------
+
+
+def test_just_past_a_period_doubling_the_reported_orbit_is_where_the_iteration_ends():
+    """nasa-baseline with a 30 um pinion tip relief (gearlib.quiet.TipRelief) from 70 % of the path at 15800 rpm:
+    the period-1 orbit's critical multiplier is only just below -1 (self-regression: -1.0002), the motion from
+    the static state leaves it slowly, and Newton's method on the two-period map from where the iteration is
+    converges back on the period-1 orbit; attractor_response tries again further out along the departure and
+    reports the period-2 orbit the plain iteration reaches only after some 20000 periods."""
+    from gearlib.dynamics.attractor import _advance
+    from gearlib.dynamics.system import _static_state
+    from gearlib.quiet import TipRelief
+
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        case = load_case("nasa-baseline")
+        roll = case.pair.roll_angles
+        relief = TipRelief(30e-6, start_roll_angle=roll["A"] + 0.7 * (roll["D"] - roll["A"])).modification(case.pair)
+        system = dataclasses.replace(case, pinion_modification=relief, gear_modification=None).gear_system()
+    rpm = 15800.0
+    attractor = attractor_response(system, rpm)
+    assert attractor.response_type == "period-2" and attractor.periodic and attractor.bifurcation == "period doubling"
+    m, n = attractor.substeps, system.mesh.intervals
+    props = _Propagators(system, system.mesh_period(rpm) / (n * m), budget=1e9)
+    starts, loads = _advance(system, props, _static_state(system), m, 20000)
+    assert np.allclose(np.sort(loads[-2:]), np.sort(attractor.load_samples[[0, n * m]]), rtol=1e-4)
+
+
+def test_bifurcation_figure(relieved):
+    from matplotlib.text import Text
+
+    import gearlib.plotting as gp
+
+    speeds = np.array([15000.0, 16000.0, 17000.0])
+    up = bifurcation_diagram(relieved, speeds, transient_periods=50, recorded_periods=4)
+    down = bifurcation_diagram(relieved, speeds[::-1], transient_periods=50, recorded_periods=4)
+    figure = gp.plot_bifurcation_diagram(up, down, unstable_band=(15250.0, 16500.0))
+    figure.canvas.draw()
+    texts = [t for t in figure.findobj(Text) if t.get_visible() and t.get_text().strip()]
+    assert min(t.get_fontsize() for t in texts) >= gp.FONT_SMALL  # issue 15: no text below FONT_SMALL
+    labels = {t.get_text() for t in texts}
+    assert {"run-up", "run-down", "no stable period-1 orbit", "pinion speed [rpm]"} <= labels
+    assert any("W/Ws" in text for text in labels)
+    with pytest.raises(ValueError, match="labels must give one label per diagram"):
+        gp.plot_bifurcation_diagram(up, down, labels=["only one"])
+    import matplotlib.pyplot as plt
+    plt.close("all")
