@@ -117,7 +117,7 @@ class SweepResult:
     direction : {"up", "down", "both"}
         How it was swept.  For ``"both"`` the arrays above are the envelope:
         at each speed the row of the branch with the larger dynamic factor
-        among the periodic (converged and stable) ones; :attr:`branch` says
+        among the attracting ones (:attr:`attracting`); :attr:`branch` says
         which.
     up, down : SweepResult or None
         The two branches of a ``"both"`` sweep, on the same speeds.
@@ -136,6 +136,17 @@ class SweepResult:
         For a one-direction run: whether each speed's solution was reached
         by continuing the solution at the speed before it in the run's
         order (False at the first speed and after a jump).
+    response_type : ndarray of str, shape (s,), or None
+        What the gears do at each speed
+        (:attr:`gearlib.dynamics.DynamicResponse.response_type`):
+        ``"period-1"``, ``"period-k"`` where no period-1 orbit is stable and
+        a stable orbit of ``k`` mesh periods is, ``"not periodic"`` where the
+        envelope of a recorded attractor stands in.  The dynamic factor is
+        the largest load over that motion.
+
+    A speed's solution is *attracting* (:attr:`attracting`) when it is a
+    stable orbit of any period or a recorded attractor: what the gears settle
+    on.  The envelope, the bands and the peaks are over attracting solutions.
     initial_state : ndarray, shape (s, 7), or None
         Each speed's periodic state ``[y, y', 1]`` at the start of a mesh
         period (:attr:`DynamicResponse.initial_state`): a start for a
@@ -162,6 +173,14 @@ class SweepResult:
     envelope_branch: np.ndarray | None = field(default=None, repr=False)
     back_side_contact: np.ndarray | None = field(default=None, repr=False)
     continued: np.ndarray | None = field(default=None, repr=False)
+    response_type: np.ndarray | None = field(default=None, repr=False)
+
+    @property
+    def attracting(self) -> np.ndarray:
+        """Whether each speed's solution is what the gears settle on: converged and stable, or a
+        recorded attractor (``response_type`` "not periodic")."""
+        periodic = self.converged & self.stable
+        return periodic if self.response_type is None else periodic | (self.response_type == "not periodic")
 
     @property
     def dynamic_factor_up(self) -> np.ndarray | None:
@@ -182,9 +201,15 @@ class SweepResult:
             return self.envelope_branch
         if self.up is None or self.down is None:
             return np.full(self.speed_rpm.size, self.direction)
-        periodic_up, periodic_down = self.up.converged & self.up.stable, self.down.converged & self.down.stable
+        periodic_up, periodic_down = self.up.attracting, self.down.attracting
         one = periodic_up & periodic_down & ~self.coexistence
         return np.where(one, "both", np.where(_takes_down(self.up, self.down), "down", "up"))
+
+    def response_type_of(self, peak: Peak) -> str | None:
+        """:attr:`response_type` at the speed of ``peak`` (one of :attr:`peaks`): what kind of motion it is."""
+        if self.response_type is None:
+            return None
+        return str(self.response_type[int(np.flatnonzero(self.speed_rpm == peak.speed_rpm)[0])])
 
     def branch_of(self, peak: Peak) -> str:
         """:attr:`branch` at the speed of ``peak`` (one of :attr:`peaks`)."""
@@ -205,7 +230,7 @@ class SweepResult:
         or a seeded branch (:attr:`others`) holds a stable solution there."""
         coexisting = self.runs_differ
         for other in self.others:
-            coexisting = coexisting | (np.isin(self.speed_rpm, other.speed_rpm[other.converged & other.stable]))
+            coexisting = coexisting | (np.isin(self.speed_rpm, other.speed_rpm[other.attracting]))
         return coexisting
 
     @property
@@ -215,7 +240,7 @@ class SweepResult:
         if self.up is None or self.down is None:
             return np.zeros(self.speed_rpm.size, dtype=bool)
         up, down = self.up, self.down
-        periodic = up.converged & up.stable & down.converged & down.stable
+        periodic = up.attracting & down.attracting
         apart = np.abs(up.dynamic_factor - down.dynamic_factor) > COEXISTENCE_TOLERANCE * np.maximum(up.dynamic_factor, down.dynamic_factor)
         return periodic & apart
 
@@ -284,8 +309,8 @@ class SweepResult:
         return frame
 
     def summary_frame(self) -> pd.DataFrame:
-        """One row per speed: dynamic factor, separation and solver outcome."""
-        return pd.DataFrame(
+        """One row per speed: dynamic factor, separation, solver outcome, the kind of motion and (swept both ways) its branch."""
+        frame = pd.DataFrame(
             {
                 "speed_rpm": self.speed_rpm,
                 "dynamic_factor": self.dynamic_factor,
@@ -294,6 +319,11 @@ class SweepResult:
                 "stable": self.stable,
             }
         )
+        if self.response_type is not None:
+            frame["response_type"] = self.response_type
+        if self.direction == "both":
+            frame["branch"] = self.branch
+        return frame
 
     def to_csv(self, path) -> None:
         """Write :meth:`to_frame` as CSV."""
@@ -307,8 +337,11 @@ class SweepResult:
         branches (null where not swept), ``jumps`` and
         ``coexistence_bands_rpm`` where they differ; ``branch`` says which
         branch each speed's envelope value comes from and
-        ``seeded_branches`` holds the branches found from seeded starts.
-        Each peak says which branch it lies on.
+        ``seeded_branches`` holds the branches found from seeded starts;
+        ``response_type`` says at each speed what kind of motion the
+        envelope's value belongs to ("period-1", "period-k", "not
+        periodic").  Each peak says which branch it lies on and its
+        response type.
         """
         def listed(values):
             return None if values is None else np.asarray(values).tolist()
@@ -325,10 +358,12 @@ class SweepResult:
             "coexistence_bands_rpm": [list(band) for band in self.bands],
             "jumps": [{"speed_rpm": j.speed_rpm, "bracket_rpm": list(j.bracket_rpm), "direction": j.direction,
                        "dynamic_factor_before": j.dynamic_factor_before, "dynamic_factor_after": j.dynamic_factor_after} for j in self.jumps],
-            "peaks": [{"speed_rpm": p.speed_rpm, "dynamic_factor": p.dynamic_factor, "kind": p.kind, "branch": self.branch_of(p)} for p in self.peaks],
+            "response_type": None if self.response_type is None else self.response_type.tolist(),
+            "peaks": [{"speed_rpm": p.speed_rpm, "dynamic_factor": p.dynamic_factor, "kind": p.kind, "branch": self.branch_of(p),
+                       "response_type": self.response_type_of(p)} for p in self.peaks],
             "branch": np.asarray(self.branch).tolist(),
-            "seeded_branches": [{"speed_rpm": o.speed_rpm.tolist(), "dynamic_factor": o.dynamic_factor.tolist(), "stable": o.stable.tolist()}
-                                for o in self.others],
+            "seeded_branches": [{"speed_rpm": o.speed_rpm.tolist(), "dynamic_factor": o.dynamic_factor.tolist(), "stable": o.stable.tolist(),
+                                 "response_type": None if o.response_type is None else o.response_type.tolist()} for o in self.others],
         }
 
 
@@ -700,9 +735,14 @@ def _branch(system, speeds, order, linear, solver_options, label, bar, first=Non
                         response = linear[i]  # in contact here and at the speed before: one linear solve
                     elif not responses:
                         response = _solved(system, rpm, None, linear_tried, solver_options)
+                    elif not _on_period_1(trail[-1]):  # on an attractor at the speed before: follow it
+                        response = _attractor_continued(system, trail[-1], rpm, solver_options)
                     else:
                         response, trail, step, jumped = _followed(system, trail, rpm, step, linear[i], linear_tried, solver_options)
                         stepped = not jumped
+                    if not response.periodic:  # no stable period-1 orbit here: what the gears settle on instead
+                        response = _attractor(system, response, responses[-1] if responses else None, solver_options)
+                        stepped = False  # an attractor is not continued (a second run does not reuse it)
                 except ValueError as exc:
                     if not label or type(exc) is not ValueError:  # keep subclasses (CaseError) as they are
                         raise
@@ -909,9 +949,11 @@ def _continued(system, trail: list, rpm: float, step, solver_options):
     The steps are not the sweep's: each is sized from how well the last was
     predicted (:data:`CONTINUATION_TARGET`), so a coarse grid follows a
     branch as a fine one does.  A step is accepted where Newton, started on
-    the secant prediction from the branch's last two orbits, converges to a
-    stable orbit within :data:`CONTINUATION_DISTANCE` of it; otherwise it is
-    halved.  Where even :data:`MIN_CONTINUATION_STEP` fails the branch has
+    the secant prediction from the branch's last two orbits, converges to an
+    orbit within :data:`CONTINUATION_DISTANCE` of it; otherwise it is
+    halved.  The orbit may be unstable: a branch that loses its stability
+    without turning (a period doubling, a torus) goes on, and the caller
+    looks for what the gears do there (:func:`_attractor`).  Where even :data:`MIN_CONTINUATION_STEP` fails the branch has
     ended (a fold): the response is None, ``trail[-1]`` the last orbit on it.
     ``step`` is the step size to try first [rpm], None for the whole way.
     """
@@ -930,8 +972,8 @@ def _continued(system, trail: list, rpm: float, step, solver_options):
         speed = rpm if size == remaining else here + direction * size
         start = _secant(trail, speed)
         response = steady_state(system, speed, initial_state=start, **solver_options)
-        miss = _miss(system, response, start) if response.periodic else math.inf
-        if miss <= CONTINUATION_DISTANCE:
+        miss = _miss(system, response, start) if response.converged else math.inf
+        if miss <= CONTINUATION_DISTANCE:  # on the branch, stable or not (one that loses its stability is followed on)
             trail = [trail[-1], response]
             size *= min(2.0, max(0.5, math.sqrt(CONTINUATION_TARGET / max(miss, 1e-12))))
             if speed == rpm:
@@ -1067,6 +1109,47 @@ def _seeded_branches(system, speeds, known: list, solver_options) -> list:
     return branches
 
 
+def _attractor(system, orbit, before, solver_options):
+    """What the gears settle on where ``orbit``, the period-1 orbit found at its speed, is not stable.
+
+    :func:`gearlib.dynamics.attractor_response`, started on the unstable
+    orbit where ``orbit`` converged (it moves off it along its critical
+    Floquet vector: the gears, arriving from the speed before, are near it),
+    otherwise from the motion at the speed before (``before``, a response of
+    the same branch).
+    """
+    from .dynamics.attractor import attractor_response
+
+    start = orbit.initial_state if before is None or orbit.converged else before.initial_state
+    options = {name: value for name, value in solver_options.items() if name != "settling_periods"}
+    return attractor_response(system, orbit.speed_rpm, initial_state=start, orbit=orbit, **options)
+
+
+def _attractor_continued(system, last, rpm: float, solver_options):
+    """The branch at ``rpm`` where the gears were on the attractor ``last`` at the speed before.
+
+    A period-k orbit is followed by Newton on the k-fold period map from its
+    state (:func:`gearlib.dynamics.attractor.periodic_orbit`); that solve
+    lands on a stable period-1 orbit where the branch leaves the band (a
+    period-1 orbit is a fixed point of the k-fold map too).  Where it finds
+    no stable orbit, and after a motion that is not periodic, the period-1
+    orbit from ``last``'s state, and :func:`_attractor` where it is unstable.
+    """
+    from .dynamics.attractor import periodic_orbit
+
+    if last.periodic and last.period_multiple > 1:
+        options = {name: solver_options[name] for name in ("substeps", "tolerance") if name in solver_options}
+        followed = periodic_orbit(system, rpm, period_multiple=last.period_multiple, initial_state=last.initial_state, **options)
+        if followed.periodic:
+            return followed
+    return steady_state(system, rpm, initial_state=last.initial_state, **solver_options)
+
+
+def _on_period_1(response) -> bool:
+    """Whether ``response`` is a stable period-1 orbit (not an attractor of several periods, nor none)."""
+    return response.periodic and response.response_type == "period-1"
+
+
 MAX_JUMPS = 8
 """Most jumps a branch may make between two reported speeds (a bound on the work). [-]"""
 
@@ -1145,19 +1228,20 @@ def _sweep_result(responses, label, direction, complete=True) -> SweepResult:
         direction=direction,
         initial_state=np.array([r.initial_state for r in responses]),
         back_side_contact=np.array([bool(r.back_side_contact) for r in responses]),
+        response_type=np.array([r.response_type for r in responses], dtype="<U16"),
     )
 
 
 def _takes_down(up: SweepResult, down: SweepResult) -> np.ndarray:
     """Where the envelope takes the downward branch's row: the larger dynamic factor among the periodic branches."""
-    periodic_up, periodic_down = up.converged & up.stable, down.converged & down.stable
+    periodic_up, periodic_down = up.attracting, down.attracting
     return np.where(periodic_up == periodic_down, down.dynamic_factor > up.dynamic_factor, periodic_down)
 
 
 def _envelope(up: SweepResult, down: SweepResult, label: str, others=()) -> SweepResult:
     """The two-way result: at each speed the row of the periodic branch with the larger dynamic factor.
 
-    Where neither branch is periodic (converged and stable) both compete;
+    Where neither branch is attracting (:attr:`SweepResult.attracting`) both compete;
     the ``stable`` and ``converged`` flags then say so.  ``others`` are
     ``(indices, SweepResult)`` of seeded branches on some of the speeds;
     where one of them is periodic and above the row so far, it is taken.
@@ -1169,14 +1253,20 @@ def _envelope(up: SweepResult, down: SweepResult, label: str, others=()) -> Swee
     branch = np.array(result.branch, dtype=object)
     for indices, other in others:
         for k, i in enumerate(indices):
-            if not (other.converged[k] and other.stable[k]):
+            if not other.attracting[k]:
                 continue
-            if rows["converged"][i] and rows["stable"][i] and rows["dynamic_factor"][i] >= other.dynamic_factor[k]:
+            if _row_attracting(rows, i) and rows["dynamic_factor"][i] >= other.dynamic_factor[k]:
                 continue
             for name, values in rows.items():
                 values[i] = getattr(other, name)[k]
             branch[i] = "seeded"
     return dataclasses.replace(result, **rows, others=tuple(other for _, other in others), envelope_branch=branch.astype(str))
+
+
+def _row_attracting(rows: dict, i: int) -> bool:
+    """:attr:`SweepResult.attracting` of row ``i`` of an envelope's arrays ``rows``."""
+    recorded = "response_type" in rows and rows["response_type"][i] == "not periodic"
+    return bool(rows["converged"][i] and rows["stable"][i]) or recorded
 
 
 def _two_way(up: SweepResult, down: SweepResult, label: str) -> SweepResult:
@@ -1192,7 +1282,8 @@ def _two_way(up: SweepResult, down: SweepResult, label: str) -> SweepResult:
                                label=label, direction="both", up=up, down=down)
 
 
-ENVELOPE_FIELDS = ("dynamic_factor", "dynamic_load", "tooth_load", "separation", "converged", "stable", "initial_state", "back_side_contact")
+ENVELOPE_FIELDS = ("dynamic_factor", "dynamic_load", "tooth_load", "separation", "converged", "stable", "initial_state", "back_side_contact",
+                   "response_type")
 """The :class:`SweepResult` arrays an envelope takes, speed by speed, from the branch it picks."""
 
 
