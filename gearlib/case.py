@@ -1256,8 +1256,9 @@ def format_summary(case: Case, sweep: bool = True) -> str:
         f"dynamic response at {case.speed_rpm:g} rpm (report §III.1):",
         f"  {'dynamic factor':26s}{response.dynamic_factor:.4f}  (largest dynamic load / static load)",
         f"  {'tooth separation':26s}{'yes' if response.separated else 'no'}",
+        f"  {'motion':26s}{response.motion_summary()}",
         f"  {'solver':26s}{response.method}, {response.iterations} period map(s), residual {response.residual:.1e}"
-        + ("" if response.periodic else "  NOT PERIODIC"),
+        + ("" if response.attracting else "  NOT PERIODIC"),
     ]
     for other, how in solutions.others:
         lines.append(f"  {'another stable solution':26s}{other.dynamic_factor:.4f}  (reached {how}): two solutions coexist at this speed; "

@@ -793,10 +793,11 @@ class Solutions:
     Attributes
     ----------
     from_static : DynamicResponse
-        The solution :func:`gearlib.dynamics.steady_state` reaches from the static state.
+        The solution :func:`gearlib.dynamics.steady_state` reaches from the static state; where that
+        period-1 orbit is not stable, the attractor the gears settle on from there
+        (:func:`gearlib.dynamics.attractor_response`: a period-k orbit or a recorded envelope).
     others : tuple of (DynamicResponse, str)
-        Other periodic (converged, stable) solutions, each with how it was
-        reached (e.g. "sweeping down from 9000 rpm").
+        Other attracting solutions, each with how it was reached (e.g. "sweeping down from 9000 rpm").
     """
 
     from_static: object
@@ -810,7 +811,7 @@ class Solutions:
     @property
     def design(self):
         """The periodic solution with the largest dynamic factor (the design value)."""
-        candidates = [self.from_static] if self.from_static.periodic or not self.others else []
+        candidates = [self.from_static] if self.from_static.attracting or not self.others else []
         return max(candidates + [r for r, _ in self.others], key=lambda r: r.dynamic_factor)
 
     def to_dict(self) -> dict:
@@ -860,6 +861,8 @@ def solutions_at(system: GearSystem, speed_rpm: float, *, from_static=None, **so
         with warnings.catch_warnings():
             warnings.simplefilter("ignore", ConvergenceWarning)
             from_static = steady_state(system, speed_rpm, **solver_options)
+    if not from_static.periodic:  # no stable period-1 orbit from the static state: what the gears settle on from there
+        from_static = _attractor(system, from_static, None, solver_options)
     found = [from_static]
     others = []
     for name, factor in (("up", SOLUTION_SEARCH_SPAN[0]), ("down", SOLUTION_SEARCH_SPAN[1])):
@@ -868,7 +871,7 @@ def solutions_at(system: GearSystem, speed_rpm: float, *, from_static=None, **so
         linear = linear_steady_states(system, speeds, substeps=solver_options.get("substeps"))
         responses, _, _ = _branch(system, speeds, order, linear, solver_options, "", None)
         reached = responses[-1]
-        if reached.periodic and all(abs(reached.dynamic_factor - r.dynamic_factor) > COEXISTENCE_TOLERANCE * max(reached.dynamic_factor, r.dynamic_factor)
+        if reached.attracting and all(abs(reached.dynamic_factor - r.dynamic_factor) > COEXISTENCE_TOLERANCE * max(reached.dynamic_factor, r.dynamic_factor)
                                     for r in found):
             found.append(reached)
             others.append((reached, f"sweeping {name} from {factor * speed_rpm:.0f} rpm"))
@@ -931,6 +934,14 @@ def _miss(system, response, start) -> float:
     return float(np.max(np.abs(response.initial_state[:6] - start[:6]) / _scale(system, response.speed_rpm)))
 
 
+def _loses_stability_without_turning(system, orbit) -> bool:
+    """Whether the unstable period-1 ``orbit``'s critical Floquet multiplier left the unit circle other than through +1
+    (a period doubling or a torus, where its branch goes on), not as at a fold."""
+    from .dynamics.attractor import bifurcation_type, critical_multiplier
+
+    return bifurcation_type(critical_multiplier(system, orbit)) != "fold"
+
+
 def _secant(trail: list, rpm: float) -> np.ndarray:
     """The orbit's state at ``rpm`` extrapolated linearly in speed from the branch's last two (the last alone after one)."""
     last = trail[-1]
@@ -973,7 +984,9 @@ def _continued(system, trail: list, rpm: float, step, solver_options):
         start = _secant(trail, speed)
         response = steady_state(system, speed, initial_state=start, **solver_options)
         miss = _miss(system, response, start) if response.converged else math.inf
-        if miss <= CONTINUATION_DISTANCE:  # on the branch, stable or not (one that loses its stability is followed on)
+        if miss <= CONTINUATION_DISTANCE and not (response.stable or _loses_stability_without_turning(system, response)):
+            miss = math.inf  # unstable by a multiplier through +1: past a fold, on the branch between (not followed)
+        if miss <= CONTINUATION_DISTANCE:  # on the branch (one that loses its stability without turning is followed on)
             trail = [trail[-1], response]
             size *= min(2.0, max(0.5, math.sqrt(CONTINUATION_TARGET / max(miss, 1e-12))))
             if speed == rpm:

@@ -862,3 +862,31 @@ def bifurcation_diagram(system: GearSystem, speeds_rpm, *, transient_periods: in
             ends[s] = np.concatenate([z[:6] * load_scale, [1.0]])
     return BifurcationDiagram(speed_rpm=speeds.copy(), load=loads, static_load=float(system.transmitted_load), phase=float(phase),
                               transient_periods=int(transient_periods), end_state=ends)
+
+
+def critical_multiplier(system: GearSystem, orbit: DynamicResponse) -> complex:
+    """The Floquet multiplier of largest modulus of a period-1 ``orbit`` (an eigenvalue of its period map's Jacobian).
+
+    Where it leaves the unit circle names how the orbit loses stability
+    (:func:`bifurcation_type`): a sweep follows a branch on through a
+    period doubling or a torus, and stops at a fold.
+
+    Parameters
+    ----------
+    system : GearSystem
+    orbit : DynamicResponse
+        A period-1 orbit of ``system`` (:func:`gearlib.dynamics.steady_state`).
+
+    Returns
+    -------
+    complex
+    """
+    if orbit.period_multiple != 1:
+        raise ValueError(f"orbit must be a period-1 orbit; got a {orbit.response_type} response")
+    m, n = int(orbit.substeps), system.mesh.intervals
+    load_scale, solved = _load_scaled(system)
+    props = _Propagators(solved, system.mesh_period(orbit.speed_rpm) / (n * m), budget=dynamics.MAX_SUBSTEP_EVALUATIONS)
+    with _one_blas_thread(), np.errstate(over="ignore", invalid="ignore"):
+        _, jac, _ = _period_raw(solved, props, _unscaled(orbit.initial_state, load_scale), m)
+        multipliers = np.linalg.eigvals(jac[:6, :6])
+    return complex(multipliers[int(np.argmax(np.abs(multipliers)))])
