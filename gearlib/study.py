@@ -669,7 +669,7 @@ def _stages(system, speeds, direction, progress, label, solver_options):
                 yield branches[name]
         if len(branches) == 2:
             yield _envelope(branches["up"], branches["down"], label)  # the two continuations; then the seeded search
-            known = [[r for r in (by_index["up"][i], by_index["down"][i]) if r.periodic] for i in range(speeds.size)]
+            known = [[r for r in (by_index["up"][i], by_index["down"][i]) if r.attracting] for i in range(speeds.size)]
             try:
                 with warnings.catch_warnings(), _one_blas_thread():
                     warnings.simplefilter("ignore", ConvergenceWarning)
@@ -884,32 +884,82 @@ def solutions_at(system: GearSystem, speed_rpm: float, *, from_static=None, **so
 
 
 def _seeded_solutions(system, rpm: float, reached: list, solver_options) -> list:
-    """The stable orbits at ``rpm`` reached from :func:`seed_states` that are not in ``reached``: ``[(response, seed name), ...]``.
+    """The attracting solutions at ``rpm`` reached from :func:`seed_states` that are not in ``reached``: ``[(response, seed name), ...]``.
 
     Each seed is advanced :data:`SEED_SCREEN_PERIODS` periods; one that is
-    not then within :data:`SEED_SETTLED_DISTANCE` of an orbit known here is
-    solved (Newton on the period map), and kept where its orbit is stable
-    and new (:data:`SAME_ORBIT_DISTANCE`).  ``reached`` is not changed.
+    not then within :data:`SEED_SETTLED_DISTANCE` of a period-1 orbit known
+    here is solved (Newton on the period map).  A stable orbit is kept where
+    it is new (:func:`_is_known`); where the period-1 orbit found is not
+    stable, the attractor the seed settles on (:func:`_attractor`) is kept
+    where it is new.  ``reached`` is not changed.
     """
     from .dynamics.periodic import settled_states
-
-    def near(state, orbits, distance):
-        return any(_state_distance(system, state, orbit.initial_state, rpm) < distance for orbit in orbits)
 
     known, new = list(reached), []
     seeds = seed_states(system, rpm)
     with warnings.catch_warnings(), _one_blas_thread():
         warnings.simplefilter("ignore", ConvergenceWarning)
+        orbits = [r for r in known if _on_period_1(r)]
         screened = settled_states(system, rpm, [state for state, _ in seeds], SEED_SCREEN_PERIODS,
-                                  orbits=[r.initial_state for r in known], distance=SEED_SETTLED_DISTANCE)
+                                  orbits=[r.initial_state for r in orbits], distance=SEED_SETTLED_DISTANCE)
         for (_, name), state in zip(seeds, screened):
-            if state is None or near(state, known, SEED_SETTLED_DISTANCE):
+            if state is None or any(_state_distance(system, state, r.initial_state, rpm) < SEED_SETTLED_DISTANCE for r in orbits):
                 continue
             found = steady_state(system, rpm, initial_state=state, **{"settling_periods": 0, **solver_options})
-            if found.periodic and not near(found.initial_state, known, SAME_ORBIT_DISTANCE):
+            if not found.periodic:
+                found = _attractor(system, found, None, solver_options, start=state)
+            if found.attracting and not _is_known(system, found, known):
                 known.append(found)
+                orbits = [r for r in known if _on_period_1(r)]
                 new.append((found, name))
     return new
+
+
+RECORDED_ENVELOPE_TOLERANCE = 0.02
+"""Relative difference of two recorded envelopes' dynamic factors (``response_type`` "not periodic")
+within which they are taken for the same attractor: a recording from another start of the same
+quasi-periodic or chaotic motion differs by some thousandths. [-]"""
+
+
+def _is_known(system, response, known: list) -> bool:
+    """Whether ``response`` (attracting) is one of the solutions ``known`` at its speed.
+
+    A period-1 orbit is known when a known period-1 orbit's state is within
+    :data:`SAME_ORBIT_DISTANCE`; an attractor of several periods when a known
+    one of the same kind has a dynamic factor within
+    :data:`COEXISTENCE_TOLERANCE` (period-k) or
+    :data:`RECORDED_ENVELOPE_TOLERANCE` (not periodic), relative.
+    """
+    rpm = response.speed_rpm
+    if _on_period_1(response):
+        return any(_on_period_1(r) and _state_distance(system, response.initial_state, r.initial_state, rpm) < SAME_ORBIT_DISTANCE
+                   for r in known)
+    tolerance = RECORDED_ENVELOPE_TOLERANCE if response.response_type == "not periodic" else COEXISTENCE_TOLERANCE
+    return any(r.response_type == response.response_type
+               and abs(r.dynamic_factor - response.dynamic_factor) <= tolerance * max(r.dynamic_factor, response.dynamic_factor)
+               for r in known)
+
+
+def _next_on_branch(system, trail: list, rpm: float, step, solver_options):
+    """A seeded branch followed from ``trail[-1]`` to ``rpm``: ``(response, trail, step)``, the response None where it ends.
+
+    A period-1 orbit is continued (:func:`_continued`; a fold ends the
+    branch), an attractor followed (:func:`_attractor_continued`); where the
+    period-1 orbit reached is not stable, the attractor there
+    (:func:`_attractor`).
+    """
+    last = trail[-1]
+    if _on_period_1(last):
+        response, trail, step = _continued(system, trail, rpm, step, solver_options)
+        if response is None:
+            return None, trail, None
+    else:
+        response = _attractor_continued(system, last, rpm, solver_options)
+        trail, step = [response], None
+    if not response.periodic:
+        response = _attractor(system, response, last, solver_options)
+        trail, step = [response], None
+    return (response if response.attracting else None), trail, step
 
 
 CONTINUATION_DISTANCE = 0.5
@@ -967,6 +1017,9 @@ def _continued(system, trail: list, rpm: float, step, solver_options):
     looks for what the gears do there (:func:`_attractor`).  Where even :data:`MIN_CONTINUATION_STEP` fails the branch has
     ended (a fold): the response is None, ``trail[-1]`` the last orbit on it.
     ``step`` is the step size to try first [rpm], None for the whole way.
+    A stable period-k orbit (``trail[-1]``) is continued on its k-fold
+    period map the same way; where that lands on a stable orbit of a
+    shorter period, the branch has left its band and that orbit is returned.
     """
     last = trail[-1]
     total = rpm - last.speed_rpm
@@ -974,6 +1027,11 @@ def _continued(system, trail: list, rpm: float, step, solver_options):
         return last, trail, step
     direction = math.copysign(1.0, total)
     size = abs(total) if step is None else min(abs(total), step)
+    multiple = last.period_multiple if last.periodic else 1  # a stable period-k orbit is followed on its k-fold period map
+    if multiple > 1:
+        from .dynamics.attractor import periodic_orbit
+
+        orbit_options = {name: solver_options[name] for name in ("substeps", "tolerance") if name in solver_options}
     for _ in range(MAX_CONTINUATION_STEPS):
         here = trail[-1].speed_rpm
         remaining = abs(rpm - here)
@@ -982,9 +1040,14 @@ def _continued(system, trail: list, rpm: float, step, solver_options):
             size = remaining
         speed = rpm if size == remaining else here + direction * size
         start = _secant(trail, speed)
-        response = steady_state(system, speed, initial_state=start, **solver_options)
+        if multiple == 1:
+            response = steady_state(system, speed, initial_state=start, **solver_options)
+        else:
+            response = periodic_orbit(system, speed, period_multiple=multiple, initial_state=start, **orbit_options)
+            if response.periodic and response.period_multiple != multiple:
+                return response, [response], None  # the period-k branch has joined a stable orbit of a shorter period: out of its band
         miss = _miss(system, response, start) if response.converged else math.inf
-        if miss <= CONTINUATION_DISTANCE and not (response.stable or _loses_stability_without_turning(system, response)):
+        if miss <= CONTINUATION_DISTANCE and not (response.stable or (multiple == 1 and _loses_stability_without_turning(system, response))):
             miss = math.inf  # unstable by a multiplier through +1: past a fold, on the branch between (not followed)
         if miss <= CONTINUATION_DISTANCE:  # on the branch (one that loses its stability without turning is followed on)
             trail = [trail[-1], response]
@@ -1087,15 +1150,13 @@ def _seeded_branches(system, speeds, known: list, solver_options) -> list:
     the orbit reached from the static state there, or onto one found from
     another seed, is solved (Newton on the period map), and each distinct
     stable orbit is followed both ways over the sweep's speeds
-    (:func:`_continued`) until its branch ends (a fold) or joins a branch
-    already known.  Returns one ``{index: response}`` per new branch.
+    (:func:`_next_on_branch`: continuation, or the attractor where no
+    period-1 orbit is stable) until its branch ends (a fold) or joins a
+    branch already known (:func:`_is_known`).  Returns one
+    ``{index: response}`` per new branch.
     """
     ascending = np.argsort(speeds, kind="stable")
     branches = []
-
-    def near(state, orbits, rpm, distance):
-        return any(_state_distance(system, state, orbit.initial_state, rpm) < distance for orbit in orbits)
-
     lattice = seed_speeds(system, float(speeds.min()), float(speeds.max()))
     batched = solver_options.get("method", "shooting") == "shooting"
     linear = linear_steady_states(system, lattice, substeps=solver_options.get("substeps")) if batched else [None] * lattice.size
@@ -1112,8 +1173,8 @@ def _seeded_branches(system, speeds, known: list, solver_options) -> list:
                 trail, step = [found], None
                 for j in indices:
                     j = int(j)
-                    response, trail, step = _continued(system, trail, float(speeds[j]), step, solver_options)
-                    if response is None or near(response.initial_state, known[j], speeds[j], SAME_ORBIT_DISTANCE):
+                    response, trail, step = _next_on_branch(system, trail, float(speeds[j]), step, solver_options)
+                    if response is None or _is_known(system, response, known[j]):
                         break  # the branch ends (a fold), or it joins one already known from here on
                     branch[j] = response
                     known[j].append(response)
@@ -1122,18 +1183,19 @@ def _seeded_branches(system, speeds, known: list, solver_options) -> list:
     return branches
 
 
-def _attractor(system, orbit, before, solver_options):
+def _attractor(system, orbit, before, solver_options, start=None):
     """What the gears settle on where ``orbit``, the period-1 orbit found at its speed, is not stable.
 
     :func:`gearlib.dynamics.attractor_response`, started on the unstable
     orbit where ``orbit`` converged (it moves off it along its critical
     Floquet vector: the gears, arriving from the speed before, are near it),
     otherwise from the motion at the speed before (``before``, a response of
-    the same branch).
+    the same branch); from ``start`` where one is given (a seeded start).
     """
     from .dynamics.attractor import attractor_response
 
-    start = orbit.initial_state if before is None or orbit.converged else before.initial_state
+    if start is None:
+        start = orbit.initial_state if before is None or orbit.converged else before.initial_state
     options = {name: value for name, value in solver_options.items() if name != "settling_periods"}
     return attractor_response(system, orbit.speed_rpm, initial_state=start, orbit=orbit, **options)
 
@@ -1141,19 +1203,17 @@ def _attractor(system, orbit, before, solver_options):
 def _attractor_continued(system, last, rpm: float, solver_options):
     """The branch at ``rpm`` where the gears were on the attractor ``last`` at the speed before.
 
-    A period-k orbit is followed by Newton on the k-fold period map from its
-    state (:func:`gearlib.dynamics.attractor.periodic_orbit`); that solve
-    lands on a stable period-1 orbit where the branch leaves the band (a
-    period-1 orbit is a fixed point of the k-fold map too).  Where it finds
+    A period-k orbit is continued on its k-fold period map
+    (:func:`_continued`, by :func:`gearlib.dynamics.attractor.periodic_orbit`
+    in steps of its own size); that solve lands on a stable period-1 orbit
+    where the branch leaves the band (a period-1 orbit is a fixed point of
+    the k-fold map too).  Where it finds
     no stable orbit, and after a motion that is not periodic, the period-1
     orbit from ``last``'s state, and :func:`_attractor` where it is unstable.
     """
-    from .dynamics.attractor import periodic_orbit
-
     if last.periodic and last.period_multiple > 1:
-        options = {name: solver_options[name] for name in ("substeps", "tolerance") if name in solver_options}
-        followed = periodic_orbit(system, rpm, period_multiple=last.period_multiple, initial_state=last.initial_state, **options)
-        if followed.periodic:
+        followed, _, _ = _continued(system, [last], rpm, None, solver_options)
+        if followed is not None and followed.periodic:
             return followed
     return steady_state(system, rpm, initial_state=last.initial_state, **solver_options)
 
