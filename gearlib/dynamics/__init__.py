@@ -57,6 +57,19 @@ separate it is piecewise affine and Newton's method on the period map
 start and end states, repeat until Eq. III.2 holds) is offered as
 ``method="report"``.
 
+Attractors
+----------
+Where the period-1 orbit is unstable (its largest Floquet multiplier, an
+eigenvalue of the period map's Jacobian, is outside the unit circle: near a
+parametric resonance), it is not what the gears do.
+:func:`attractor_response` finds what they settle on: a period-k orbit
+(Newton's method on the k-fold period map, with its own Floquet check) or,
+failing every k, the envelope of a long recorded stretch ("not periodic");
+:func:`bifurcation_type` names how the period-1 orbit lost stability (fold,
+period doubling, torus), :func:`periodic_orbit` follows a period-k orbit
+from a given state whatever its stability, and :func:`bifurcation_diagram`
+runs the period map over a run of speeds (:mod:`gearlib.dynamics.attractor`).
+
 Limits
 ------
 The work of a solve is bounded, so that a system the solver cannot resolve
