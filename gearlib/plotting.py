@@ -1209,7 +1209,9 @@ def draw_branches(ax, sweep, color="C0", label="gearlib", lw=2.0, separation=Tru
     dashed, in ``down_color``; each branch neither run reaches
     (:attr:`gearlib.study.SweepResult.others`, found from seeded starts) is
     dotted; each jump is a vertical arrow from the branch's last dynamic
-    factor to the one it lands on.  A one-direction
+    factor to the one it lands on.  An open circle marks each speed where
+    the envelope's motion is not a period-1 orbit (a period-k orbit, or the
+    envelope of a motion that is not periodic).  A one-direction
     sweep is one line.  With ``separation``, a tick along the bottom marks
     each speed where the teeth separate (on the envelope).
     """
@@ -1230,6 +1232,11 @@ def draw_branches(ax, sweep, color="C0", label="gearlib", lw=2.0, separation=Tru
         for jump in sweep.jumps:
             ax.annotate("", xy=(jump.speed_rpm, jump.dynamic_factor_after), xytext=(jump.speed_rpm, jump.dynamic_factor_before),
                         arrowprops=dict(arrowstyle="-|>", color=color if jump.direction == "up" else down_color, lw=1.0, shrinkA=0, shrinkB=0))
+    if sweep.response_type is not None:
+        other_motion = sweep.response_type != "period-1"
+        if other_motion.any():
+            ax.plot(sweep.speed_rpm[other_motion], sweep.dynamic_factor[other_motion], "o", mfc="none", mec=color, ms=4, lw=0,
+                    label="no stable period-1 orbit: period-k or not periodic (envelope)")
     if separation:
         sep = sweep.separated
         ax.plot(sweep.speed_rpm[sep], np.full(int(sep.sum()), 0.02), "|", color="C3", ms=6, transform=ax.get_xaxis_transform(),
@@ -1351,7 +1358,7 @@ def figure_parameter_effect(results: dict, parameter_label: str, number: str, ti
     """Figures III.7-III.11 (reproduced): dynamic factor against speed for each parameter value.
 
     Each curve is the sweep's :attr:`~gearlib.study.SweepResult.dynamic_factor`
-    (for a two-way sweep the envelope of both branches); its legend gives the
+    (for a two-way sweep the envelope of every stable solution); its legend gives the
     highest peak of that curve.
     """
     fig, ax = plt.subplots(figsize=(8, 5.2), layout="constrained")
@@ -1361,7 +1368,7 @@ def figure_parameter_effect(results: dict, parameter_label: str, number: str, ti
         label = f"{parameter_label} = {value:g}" + (f"  ({where} {peak.dynamic_factor:.3f} at {peak.speed_rpm:.0f} rpm)" if peak else "")
         ax.plot(sweep.speed_rpm, sweep.dynamic_factor, lw=1.6, label=label)
     ax.set_xlabel("pinion speed [rpm]")
-    ax.set_ylabel("dynamic factor" + (" (envelope of both branches)" if any(s.direction == "both" for s in results.values()) else ""))
+    ax.set_ylabel("dynamic factor" + (" (envelope of every stable solution found)" if any(s.direction == "both" for s in results.values()) else ""))
     ax.set_ylim(bottom=0)
     # below the axes: inside, a legend can cover a peak
     handles, labels = ax.get_legend_handles_labels()
@@ -1406,7 +1413,7 @@ def draw_comparison(ax, sweep, ratings: dict, digitized=()):
     """
     two_way = sweep.direction == "both"
     ax.plot(sweep.speed_rpm, sweep.dynamic_factor, color="k", lw=2.2,
-            label="gearlib simulation, envelope of both branches" if two_way else "gearlib simulation (this model)")
+            label="gearlib simulation, envelope of every stable solution" if two_way else "gearlib simulation (this model)")
     if two_way:
         ax.plot(sweep.up.speed_rpm, sweep.up.dynamic_factor, color="0.45", lw=1.0, ls=":", label="gearlib, swept up only")
     styles = ["--", "-.", ":", (0, (5, 2)), (0, (3, 1, 1, 1))]
@@ -1474,7 +1481,7 @@ def figure_load_effect(loads: dict, speeds_rpm, with_speed_panel: bool = True) -
         The speeds of the curves (the nearest of the grid). [rpm]
     with_speed_panel : bool
         Add a second panel: the dynamic factor against speed for each load
-        (the envelope of both branches), the chosen speeds marked.
+        (the envelope of every stable solution), the chosen speeds marked.
     """
     from .study import load_effect
 
@@ -1491,7 +1498,7 @@ def figure_load_effect(loads: dict, speeds_rpm, with_speed_panel: bool = True) -
         for rpm in table["speed_rpm"].unique():
             ax_speed.axvline(rpm, color="0.6", lw=0.8, ls=":")
         ax_speed.set_xlabel("pinion speed [rpm]")
-        ax_speed.set_ylabel("dynamic factor (envelope of both branches)")
+        ax_speed.set_ylabel("dynamic factor (envelope of every stable solution)")
         ax_speed.set_ylim(bottom=0)
         ax_speed.set_title("the same sweeps against speed (dotted: the speeds at left)", fontsize=10)
         ax_speed.legend(fontsize=FONT_SMALL, loc="upper right", title="transmitted load", title_fontsize=FONT_SMALL)
@@ -1600,7 +1607,7 @@ def _sweep_curves(ax, sweeps: dict, speed_range=None):
 
 
 def figure_relief_dynamic_factor(sweeps: dict, speed_range=None, title: str = "") -> Figure:
-    """The dynamic factor against speed for several tip reliefs: the envelope of both branches, and the branch swept up where they differ.
+    """The dynamic factor against speed for several tip reliefs: the envelope of every stable solution, and the branch swept up where they differ.
 
     Parameters
     ----------

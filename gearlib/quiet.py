@@ -136,9 +136,12 @@ def peak_in_range(sweep: SweepResult, speed_range=None) -> dict:
     -------
     dict
         ``envelope``, ``envelope_rpm`` and ``envelope_branch`` (the design
-        value, its speed and the branch it is on: ``"up"``, ``"down"`` or
-        ``"both"``); ``up``, ``up_rpm``, ``down``, ``down_rpm`` (each branch's
-        own peak; for a one-way sweep its own).
+        value, its speed and the branch it is on: ``"up"``, ``"down"``,
+        ``"both"`` or ``"seeded"``), ``envelope_response_type`` (what the
+        gears do there: ``"period-1"``, ``"period-k"``, ``"not periodic"``);
+        ``up``, ``up_rpm``, ``down``, ``down_rpm`` (each branch's own peak,
+        over its attractors where no period-1 orbit is stable; for a one-way
+        sweep its own).
 
     Raises
     ------
@@ -161,7 +164,8 @@ def peak_in_range(sweep: SweepResult, speed_range=None) -> dict:
     down = sweep.down if sweep.down is not None else sweep
     up_peak, up_rpm, _ = top(up.dynamic_factor)
     down_peak, down_rpm, _ = top(down.dynamic_factor)
-    return {"envelope": envelope, "envelope_rpm": envelope_rpm, "envelope_branch": str(sweep.branch[k]),
+    kind = None if sweep.response_type is None else str(sweep.response_type[k])
+    return {"envelope": envelope, "envelope_rpm": envelope_rpm, "envelope_branch": str(sweep.branch[k]), "envelope_response_type": kind,
             "up": up_peak, "up_rpm": up_rpm, "down": down_peak, "down_rpm": down_rpm}
 
 
@@ -296,7 +300,7 @@ def best_relief(case, amounts, speeds_rpm, *, lengths=None, shape: str = "linear
     """The tip relief that minimizes the design dynamic factor over an operating speed range, on a grid.
 
     Each grid point is a relief on both gears; its score is the highest
-    dynamic factor of the envelope of both branches over ``speed_range``
+    dynamic factor of the envelope of every stable solution over ``speed_range``
     (:func:`peak_in_range`), at the case's load.  The best is the grid's
     lowest score: a grid search, so the optimum is known to the grid's
     spacing.

@@ -1510,7 +1510,7 @@ def compare_systems(cases: dict, speeds_rpm, *, progress: bool = False) -> tuple
         dynamics uses), ``computed_mean_mesh_stiffness_N_per_m`` (gearlib's
         model), ``stiffness_scale`` [-], ``critical_speed_rpm`` (the mesh
         mode, the highest of the three, §III.2), ``main_resonance_rpm`` and
-        ``main_dynamic_factor`` (of the envelope of both branches),
+        ``main_dynamic_factor`` (of the envelope of every stable solution),
         ``parametric_resonance_rpm`` and ``parametric_dynamic_factor``;
         ``up_resonance_rpm`` and ``up_dynamic_factor`` (the highest point
         swept up); ``band_low_rpm`` and ``band_high_rpm`` (the widest band of
