@@ -167,16 +167,29 @@ def remark_8(loads: dict) -> Verdict:
 
 def remark_9(damping: dict, with_friction: SweepResult, without_friction: SweepResult) -> Verdict:
     """9: damping and friction lower the dynamic factor, most of all near the natural frequencies.
-    ``damping``: ``{mesh damping ratio: sweep}``, lightest first."""
+    ``damping``: ``{mesh damping ratio: sweep}``, lightest first.
+
+    Judged on the branch swept up, the curve the report's iteration from the
+    static state computes: its peak against its response far above resonance
+    (the last five speeds).  The envelope over every stable solution is
+    reported beside it: with light damping it also holds rattles across the
+    backlash far above resonance (branches found from seeded starts), which
+    more damping removes.
+    """
     light, heavy = damping[min(damping)], damping[max(damping)]
-    at_peak = envelope_peak(light)[1] - envelope_peak(heavy)[1]
-    far = float(np.abs(light.dynamic_factor[-5:] - heavy.dynamic_factor[-5:]).max())
+    light_up, heavy_up = (s.up if s.up is not None else s for s in (light, heavy))
+    at_peak = up_peak(light)[1] - up_peak(heavy)[1]
+    far = float(np.abs(light_up.dynamic_factor[-5:] - heavy_up.dynamic_factor[-5:]).max())
+    envelope_at_peak = envelope_peak(light)[1] - envelope_peak(heavy)[1]
+    envelope_far = float(np.abs(light.dynamic_factor[-5:] - heavy.dynamic_factor[-5:]).max())
     friction = envelope_peak(with_friction)[1] - envelope_peak(without_friction)[1]
     return Verdict("9", at_peak > 0.5 and at_peak > 10 * far,
-                   f"damping ratio {min(damping):g} -> {max(damping):g} lowers the envelope's peak by {at_peak:.2f} "
-                   f"and the response far above resonance by {far:.3f}; friction {'lowers' if friction < 0 else 'raises'} the "
-                   f"peak by {abs(friction):.2f}",
-                   {"at_peak": at_peak, "far": far, "friction": friction})
+                   f"damping ratio {min(damping):g} -> {max(damping):g} lowers the peak swept up by {at_peak:.2f} "
+                   f"and the response swept up far above resonance by {far:.3f} (the envelope of every stable solution: "
+                   f"its peak by {envelope_at_peak:.2f}, far above resonance by {envelope_far:.3f}); friction "
+                   f"{'lowers' if friction < 0 else 'raises'} the envelope's peak by {abs(friction):.2f}",
+                   {"at_peak": at_peak, "far": far, "envelope_at_peak": envelope_at_peak, "envelope_far": envelope_far,
+                    "friction": friction})
 
 
 def remark_10(stiffness: dict) -> tuple[Verdict, Verdict, Verdict]:
