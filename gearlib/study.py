@@ -92,6 +92,10 @@ differ by the solver tolerance (about 1e-8). [-]"""
 class SweepResult:
     """Dynamic response over a range of speeds.
 
+    A speed's solution is *attracting* (:attr:`attracting`) when it is a
+    stable orbit of any period or a recorded attractor: what the gears settle
+    on.  The envelope, the bands and the peaks are over attracting solutions.
+
     Attributes
     ----------
     speed_rpm : ndarray, shape (s,)
@@ -143,10 +147,6 @@ class SweepResult:
         a stable orbit of ``k`` mesh periods is, ``"not periodic"`` where the
         envelope of a recorded attractor stands in.  The dynamic factor is
         the largest load over that motion.
-
-    A speed's solution is *attracting* (:attr:`attracting`) when it is a
-    stable orbit of any period or a recorded attractor: what the gears settle
-    on.  The envelope, the bands and the peaks are over attracting solutions.
     initial_state : ndarray, shape (s, 7), or None
         Each speed's periodic state ``[y, y', 1]`` at the start of a mesh
         period (:attr:`DynamicResponse.initial_state`): a start for a
