@@ -503,6 +503,9 @@ def attractor_response(system: GearSystem, speed_rpm: float, *, initial_state=No
             f"({dynamics.ATTRACTOR_SETTLING_PERIODS}), ATTRACTOR_RECORDED_PERIODS ({dynamics.ATTRACTOR_RECORDED_PERIODS}) or "
             f"max_period_multiple ({max_period_multiple}), or raise the cap"
         ) from None
+    except (np.linalg.LinAlgError, OverflowError) as exc:
+        raise ValueError(f"at {speed_rpm:.4g} rpm the attractor cannot be computed in double precision ({exc}): check the "
+                         f"inertias, stiffnesses and load of the system") from exc
     return _finished(response, load_scale, system, speed_rpm)
 
 
