@@ -94,12 +94,12 @@ def test_solve_ivp_from_rest_settles_on_the_reported_period_2_orbit(relieved):
     steady_state and reference_response).  From there the motion first closes in on the unstable period-1
     orbit and then leaves it at the rate of its critical Floquet multiplier (about -1.034 at 15700 rpm, the
     fastest in the band): measured with the period map, the two peaks are within 1 % of the orbit's after
-    117 periods.  solve_ivp runs 200 (about 10 s).
+    117 periods; solve_ivp runs 150 (9 s on the shared machine; its peaks were within 3e-5 of the orbit's).
     """
     rpm = 15700.0
     attractor = attractor_response(relieved, rpm)
     assert attractor.response_type == "period-2" and attractor.converged and attractor.stable and attractor.attracting
-    motion = reference_motion(relieved, rpm, periods=200, recorded_periods=2, rtol=1e-8)
+    motion = reference_motion(relieved, rpm, periods=150, recorded_periods=2, rtol=1e-8)
     load = relieved.transmitted_load
     # the two periods differ: it is the period-2 motion, not the unstable period-1 orbit (dynamic factor about 1.6)
     reference_peaks = np.sort(motion.dynamic_load.max(axis=1))
