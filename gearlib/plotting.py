@@ -1208,7 +1208,8 @@ def draw_branches(ax, sweep, color="C0", label="gearlib", lw=2.0, separation=Tru
     down differs from it (a band of coexisting solutions) that one is drawn
     dashed, in ``down_color``; each branch neither run reaches
     (:attr:`gearlib.study.SweepResult.others`, found from seeded starts) is
-    dotted; each jump is a vertical arrow from the branch's last dynamic
+    dotted; the unstable orbits between a branch's folds, where the sweep
+    traced them (:attr:`gearlib.study.SweepResult.unstable`), are dashed grey; each jump is a vertical arrow from the branch's last dynamic
     factor to the one it lands on.  An open circle marks each speed where
     the envelope's motion is not a period-1 orbit (a period-k orbit, or the
     envelope of a motion that is not periodic).  A one-direction
@@ -1226,6 +1227,8 @@ def draw_branches(ax, sweep, color="C0", label="gearlib", lw=2.0, separation=Tru
         if apart.any():
             ax.plot(speed, np.where(apart, sweep.down.dynamic_factor[order], np.nan), color=down_color, lw=lw, ls="--",
                     label=f"{label}, swept down")
+        for k, (speeds, factors, stable) in enumerate(sweep.unstable):
+            ax.plot(speeds, factors, color="0.45", lw=0.8 * lw, ls=(0, (4, 3)), label=f"{label}, unstable orbits between the folds" if k == 0 else None)
         for k, other in enumerate(sweep.others):
             ax.plot(other.speed_rpm, np.where(other.converged & other.stable, other.dynamic_factor, np.nan), color=down_color,
                     lw=0.8 * lw, ls=":", label=f"{label}, other stable branch" if k == 0 else None)

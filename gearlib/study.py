@@ -147,6 +147,14 @@ class SweepResult:
         a stable orbit of ``k`` mesh periods is, ``"not periodic"`` where the
         envelope of a recorded attractor stands in.  The dynamic factor is
         the largest load over that motion.
+    unstable : tuple of (ndarray, ndarray, ndarray)
+        With ``speed_sweep(..., unstable=True)``: the parts of the branches
+        between their folds, traced around each jump's fold by
+        pseudo-arclength continuation
+        (:func:`gearlib.dynamics.continuation.arclength_branch`), each as
+        ``(speed_rpm, dynamic_factor, stable)`` in the order traced.  No run
+        or integration reaches their unstable points; figures draw them
+        dashed.
     initial_state : ndarray, shape (s, 7), or None
         Each speed's periodic state ``[y, y', 1]`` at the start of a mesh
         period (:attr:`DynamicResponse.initial_state`): a start for a
@@ -174,6 +182,7 @@ class SweepResult:
     back_side_contact: np.ndarray | None = field(default=None, repr=False)
     continued: np.ndarray | None = field(default=None, repr=False)
     response_type: np.ndarray | None = field(default=None, repr=False)
+    unstable: tuple = field(default=(), repr=False)
 
     @property
     def attracting(self) -> np.ndarray:
@@ -548,7 +557,7 @@ DIRECTIONS = ("up", "down", "both")
 
 
 def speed_sweep(system: GearSystem, speeds_rpm, *, direction: str = "both", progress: bool = False, label: str = "",
-                **solver_options) -> SweepResult:
+                unstable: bool = False, **solver_options) -> SweepResult:
     """Steady-state response at each speed, continued along the speed axis, up, down or both ways.
 
     A separating mesh is a nonlinear system, and near its resonances
@@ -590,6 +599,10 @@ def speed_sweep(system: GearSystem, speeds_rpm, *, direction: str = "both", prog
         Show a tqdm progress bar.
     label : str
         Name of the sweep, for tables.
+    unstable : bool
+        Also trace the unstable parts of the branches between their folds
+        (:func:`unstable_parts`, :attr:`SweepResult.unstable`), for figures
+        that draw them dashed; tens of milliseconds a fold.
     **solver_options
         Passed to :func:`gearlib.dynamics.steady_state`.
 
@@ -608,7 +621,50 @@ def speed_sweep(system: GearSystem, speeds_rpm, *, direction: str = "both", prog
         in front).
     """
     *_, result = sweep_stages(system, speeds_rpm, direction=direction, progress=progress, label=label, **solver_options)
+    if unstable and result.complete:
+        result = dataclasses.replace(result, unstable=unstable_parts(system, result, **solver_options))
     return result
+
+
+def unstable_parts(system: GearSystem, sweep: SweepResult, **solver_options) -> tuple:
+    """The parts of a sweep's branches between their folds: :attr:`SweepResult.unstable`.
+
+    From the last orbit before each jump of :attr:`SweepResult.jumps`, the
+    branch is traced around its fold by pseudo-arclength continuation
+    (:func:`gearlib.dynamics.continuation.arclength_branch`) until it is
+    stable again (past its other fold, where the other run follows it) or
+    leaves the sweep's range; a jump within a grid step of a part already
+    traced is not traced again.  Each part is ``(speed_rpm, dynamic_factor,
+    stable)``, the dynamic factor of each point's orbit
+    (:func:`gearlib.dynamics.steady_state` started on it).
+    """
+    from .dynamics.continuation import arclength_branch
+
+    if sweep.up is None or sweep.down is None:
+        return ()
+    parts, spans = [], []
+    low, high = float(sweep.speed_rpm.min()), float(sweep.speed_rpm.max())
+    grid_step = float(np.diff(np.sort(sweep.speed_rpm)).max()) if sweep.speed_rpm.size > 1 else 0.0
+    with warnings.catch_warnings(), _one_blas_thread():
+        warnings.simplefilter("ignore", ConvergenceWarning)
+        for jump in sweep.jumps:
+            last = jump.bracket_rpm[0]
+            if any(lo <= last <= hi for lo, hi in spans):
+                continue
+            run = sweep.up if jump.direction == "up" else sweep.down
+            i = int(np.flatnonzero(run.speed_rpm == last)[0])
+            orbit = steady_state(system, last, initial_state=run.initial_state[i], **solver_options)
+            if not (orbit.converged and orbit.period_multiple == 1):
+                continue
+            arc = arclength_branch(system, orbit, 1 if jump.direction == "up" else -1, speed_range=(low, high))
+            if arc.speed_rpm.size == 0:
+                continue
+            factors = np.array([steady_state(system, rpm, initial_state=z, settling_periods=0, **solver_options).dynamic_factor
+                                for rpm, z in zip(arc.speed_rpm, arc.initial_state)])
+            parts.append((np.concatenate([[last], arc.speed_rpm]), np.concatenate([[orbit.dynamic_factor], factors]),
+                          np.concatenate([[orbit.stable], arc.stable])))
+            spans.append((min(last, arc.speed_rpm.min()) - grid_step, max(last, arc.speed_rpm.max()) + grid_step))
+    return tuple(parts)
 
 
 def sweep_stages(system: GearSystem, speeds_rpm, *, direction: str = "both", progress: bool = False, label: str = "",
