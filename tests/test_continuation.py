@@ -11,7 +11,7 @@ import numpy as np
 import pytest
 
 from gearlib.case import load_case
-from gearlib.dynamics import reference_response, steady_state
+from gearlib.dynamics import ConvergenceWarning, reference_response, steady_state
 from gearlib.dynamics.continuation import arclength_branch
 from gearlib.study import speed_sweep, unstable_parts
 
@@ -55,7 +55,8 @@ def test_an_unstable_point_is_a_periodic_solution_of_the_equations(system, sweep
     k = int(np.flatnonzero(~stable)[len(np.flatnonzero(~stable)) // 2])
     arc = arclength_branch(system, steady_state(system, speeds[0], initial_state=_state_at(sweep, speeds[0])), -1,
                            speed_range=(2500, 9000), max_points=k)
-    orbit = steady_state(system, arc.speed_rpm[-1], initial_state=arc.initial_state[-1], settling_periods=0)
+    with pytest.warns(ConvergenceWarning, match="unstable"):
+        orbit = steady_state(system, arc.speed_rpm[-1], initial_state=arc.initial_state[-1], settling_periods=0)
     assert orbit.converged and not orbit.stable and orbit.iterations <= 2
     reference = reference_response(system, float(arc.speed_rpm[-1]), periods=1, initial_state=arc.initial_state[-1])
     np.testing.assert_allclose(reference, orbit.dynamic_load, atol=1e-5 * system.transmitted_load)
