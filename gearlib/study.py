@@ -945,10 +945,15 @@ def _seeded_solutions(system, rpm: float, reached: list, solver_options) -> list
     Each seed is advanced :data:`SEED_SCREEN_PERIODS` periods; one that is
     not then within :data:`SEED_SETTLED_DISTANCE` of a period-1 orbit known
     here is solved (Newton on the period map).  A stable orbit is kept where
-    it is new (:func:`_is_known`); where the period-1 orbit found is not
-    stable, the attractor the seed settles on (:func:`_attractor`) is kept
-    where it is new.  ``reached`` is not changed.
+    it is new (:func:`_is_known`); where Newton converges on an unstable
+    period-1 orbit, the attractor the seed settles on (:func:`_attractor`)
+    is kept where it is new.  Where Newton does not converge at all, Newton
+    on the two-fold period map from the seed (a rattle across the backlash
+    is often of period 2) is kept where it gives a new stable orbit: cheaper
+    than the full search for the seed's attractor, which at the presets'
+    default damping found only known orbits from such seeds.  ``reached`` is not changed.
     """
+    from .dynamics.attractor import periodic_orbit
     from .dynamics.periodic import settled_states
 
     known, new = list(reached), []
@@ -962,8 +967,11 @@ def _seeded_solutions(system, rpm: float, reached: list, solver_options) -> list
             if state is None or any(_state_distance(system, state, r.initial_state, rpm) < SEED_SETTLED_DISTANCE for r in orbits):
                 continue
             found = steady_state(system, rpm, initial_state=state, **{"settling_periods": 0, **solver_options})
-            if not found.periodic:
+            if found.converged and not found.stable:  # an unstable orbit near this seed: what the seed settles on instead
                 found = _attractor(system, found, None, solver_options, start=state)
+            elif not found.converged:  # no period-1 orbit near this seed: a period-2 one (a rattle across the backlash, say)?
+                found = periodic_orbit(system, rpm, period_multiple=2, initial_state=state,
+                                       **{name: solver_options[name] for name in ("substeps", "tolerance") if name in solver_options})
             if found.attracting and not _is_known(system, found, known):
                 known.append(found)
                 orbits = [r for r in known if _on_period_1(r)]
@@ -1121,8 +1129,8 @@ SEED_SPACING = 1.2
 """Ratio of neighbouring seed speeds: a sweep starts the period map from :func:`seed_states` at the
 speeds ``SEED_SPACING**k`` rpm (every 20 % of speed, :func:`seed_speeds`), looking for branches
 its two continuations do not reach. [-]"""
-SEED_AMPLITUDES = (3.0, 6.0, 12.0, 24.0)
-"""Amplitudes of the seeded mesh oscillations, in static deflections (dynamic factors of about 4 to 25):
+SEED_AMPLITUDES = (6.0, 12.0, 24.0)
+"""Amplitudes of the seeded mesh oscillations, in static deflections (dynamic factors of about 7 to 25):
 a branch's orbits are reached from a start of about their own amplitude. [-]"""
 SEED_FLIGHT_AMPLITUDE = 6.0
 """Amplitude of the free-flight and back-side seeds, in static deflections. [-]"""

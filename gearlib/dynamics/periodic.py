@@ -366,6 +366,22 @@ def _report_iteration(system, props, m, initial_state, max_iterations):
 
 
 
+CONTRACTION_PERIODS, CONTRACTION_FACTOR, CONTRACTION_DISTANCE = 3, 0.7, 1.0
+"""A screened state whose distance to a known orbit has shrunk by at least ``CONTRACTION_FACTOR`` in each
+of the last ``CONTRACTION_PERIODS`` periods, to below ``CONTRACTION_DISTANCE`` (in the state's
+convergence scales: a static deflection), is closing in on that orbit geometrically, as on a
+stable orbit's basin: :func:`settled_states` stops it there (a state settling on another orbit
+would stop closing in). [-]"""
+
+
+def _contracting_onto(history: list) -> bool:
+    """Whether the distances ``history`` (one a period) close in geometrically: see :data:`CONTRACTION_PERIODS`."""
+    if len(history) <= CONTRACTION_PERIODS or history[-1] >= CONTRACTION_DISTANCE:
+        return False
+    recent = history[-CONTRACTION_PERIODS - 1:]
+    return all(later <= CONTRACTION_FACTOR * earlier for earlier, later in zip(recent, recent[1:]))
+
+
 def settled_states(system: GearSystem, speed_rpm: float, states, periods: int, *, orbits=(), distance: float = 0.0) -> list:
     """Each state after ``periods`` mesh periods of plain time stepping: the period map iterated.
 
@@ -373,7 +389,8 @@ def settled_states(system: GearSystem, speed_rpm: float, states, periods: int, *
     orbit.  With ``orbits`` (states of periodic orbits known at this speed),
     a state that comes within ``distance`` of one of them (the largest
     difference in the convergence scales of the state: the static
-    deflection, and that times the mesh frequency) is on its way there and
+    deflection, and that times the mesh frequency), or closes in on one
+    geometrically (:data:`CONTRACTION_PERIODS`), is on its way there and
     is not advanced further: its entry is None.
     :func:`gearlib.study.speed_sweep` screens its seeded starts so.
 
@@ -424,9 +441,12 @@ def settled_states(system: GearSystem, speed_rpm: float, states, periods: int, *
         with _one_blas_thread(), np.errstate(over="ignore", invalid="ignore"):
             for z in starts:
                 z[:6] /= load_scale
+                history = []  # distance to the nearest known orbit after each period
                 for _ in range(int(periods)):
                     z, _, _ = _period_raw(solved, props, z, m, jacobian=False)
-                    if any(np.max(np.abs(z[:6] - target) / scale) < distance for target in targets):
+                    if targets:
+                        history.append(min(float(np.max(np.abs(z[:6] - target) / scale)) for target in targets))
+                    if history and (history[-1] < distance or _contracting_onto(history)):
                         z = None
                         break
                 if z is not None:
