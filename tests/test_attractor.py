@@ -449,3 +449,21 @@ def test_bifurcation_figure(relieved):
         gp.plot_bifurcation_diagram(up, down, labels=["only one"])
     import matplotlib.pyplot as plt
     plt.close("all")
+
+
+def test_a_recorded_motion_that_keeps_growing_is_no_attractor():
+    """Issue 24 asks for the envelope of an attractor where no orbit is stable; a rattle across the backlash that
+    grows without limit (nasa-gear-noise-rig at mesh damping 0.05 near 23000 rpm reached dynamic factors of 1e5
+    and 1e26 over its record) has none: its record is "unbounded", not attracting."""
+    from gearlib.dynamics.attractor import _growing
+    from gearlib.dynamics.response import UNBOUNDED
+
+    rng = np.random.default_rng(1)
+    bounded = 1.0 + 0.05 * rng.random(100)  # a chaotic swing: the same maximum, sampled
+    assert not _growing(bounded)
+    assert _growing(1.0 + 0.003 * np.arange(100))  # slow and steady: 1e5 -> 1.08e5 static deflections over 100 periods
+    assert _growing(np.exp(0.03 * np.arange(100)))  # fast
+    assert not _growing(np.concatenate([np.ones(50), 0.5 * np.ones(50)]))  # settling down
+    response = dataclasses.replace(steady_state(load_case("nasa-baseline").gear_system(), 5000.0), response_type=UNBOUNDED, converged=False,
+                          stable=False)
+    assert not response.attracting and "unbounded" in response.motion_summary()

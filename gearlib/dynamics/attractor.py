@@ -47,7 +47,7 @@ from .periodic import (LINE_SEARCH_HALVINGS, MULTIPLIER_BOUND_MARGIN, MULTIPLIER
                        _largest_multiplier, _rescaled, steady_state)
 from .propagation import (SWITCH_REFINEMENTS, _contiguous_pair_laws, _one_blas_thread, _period_raw, _Propagators, _recording_of,
                           _WorkCapReached)
-from .response import NOT_PERIODIC, DynamicResponse, _response
+from .response import NOT_PERIODIC, UNBOUNDED, DynamicResponse, _response
 from .system import GearSystem, _load_scale, _scale, _static_state
 
 COMPLEX_MULTIPLIER_TOLERANCE = 1e-9
@@ -705,8 +705,31 @@ def _recorded(system, props, speed_rpm, period, m, z, scale, max_multiple, metho
         starts.append(z)
     # how far from periodic: the smallest k-period residual at the end
     residual = min(_residual(starts[-1], starts[-1 - k], scale) for k in range(1, min(max_multiple, len(starts) - 1) + 1))
-    return _periods_response(system, speed_rpm, period, m, raw_periods, 0, residual, False, False, method, starts[0], NOT_PERIODIC,
+    # a motion that keeps growing over the record is no attractor: its envelope would only say when the record stopped
+    swing = np.array([np.abs(raw[0][:, X]).max() for raw in raw_periods])
+    kind = UNBOUNDED if _growing(swing) else NOT_PERIODIC
+    return _periods_response(system, speed_rpm, period, m, raw_periods, 0, residual, False, False, method, starts[0], kind,
                              None, bifurcation)
+
+
+def _growing(swing: np.ndarray) -> bool:
+    """Whether a recorded motion's largest mesh deflection per period, ``swing``, keeps growing over the record:
+    its second half's largest above :data:`DIVERGENCE_FACTOR` times its first half's, or each quarter's largest
+    above the quarter's before by :data:`STEADY_GROWTH` (a slow, steady growth)."""
+    half = swing.size // 2
+    if swing[half:].max() > DIVERGENCE_FACTOR * swing[:half].max():
+        return True
+    quarters = [part.max() for part in np.array_split(swing, 4)]
+    return all(later > (1.0 + STEADY_GROWTH) * earlier for earlier, later in zip(quarters, quarters[1:]))
+
+
+STEADY_GROWTH = 0.01
+"""See :func:`_growing`. [-]"""
+DIVERGENCE_FACTOR = 1.25
+"""A recorded motion whose largest mesh deflection over the second half of the record exceeds this many
+times that over the first half keeps growing: ``response_type`` :data:`UNBOUNDED`, not attracting.  (The
+largest swing of a bounded quasi-periodic or chaotic motion over two stretches of 50 periods is a sample
+of the same maximum; on the presets' recorded attractors the two halves differ by a few per cent.) [-]"""
 
 
 def _check_speed(speed_rpm) -> None:

@@ -13,6 +13,8 @@ from .system import _kept_on
 
 NOT_PERIODIC = "not periodic"
 """``DynamicResponse.response_type`` of a recorded attractor that is no periodic orbit found."""
+UNBOUNDED = "unbounded"
+"""``DynamicResponse.response_type`` of a recorded motion that keeps growing: no attractor (not attracting)."""
 
 
 @dataclass(frozen=True)
@@ -98,7 +100,9 @@ class DynamicResponse:
         ``k`` mesh periods (``"period-2"``, ...), or ``"not periodic"``: no
         periodic orbit of up to the ``k`` tried was found stable and the
         fields are the envelope of a recorded stretch (quasi-periodic or
-        chaotic motion).
+        chaotic motion); or ``"unbounded"``: the recorded motion kept
+        growing (no attractor; not :attr:`attracting`, and its numbers say
+        only where the record stopped).
     period_multiple : int
         ``k``: mesh periods of the orbit, or the mesh periods recorded for
         ``"not periodic"``. [-]
@@ -159,6 +163,9 @@ class DynamicResponse:
         lost = "" if self.bifurcation is None else f"; the period-1 orbit is unstable: {self.bifurcation}"
         if self.response_type == NOT_PERIODIC:
             kind = f"not periodic: envelope of {self.period_multiple} recorded mesh periods{lost}"
+        elif self.response_type == UNBOUNDED:
+            return (f"unbounded: the motion kept growing over {self.period_multiple} recorded mesh periods{lost}; "
+                    f"no attractor (the model's linear tooth spring lets a rattle across the backlash grow without limit)")
         else:
             state = ("stable" if self.stable else "UNSTABLE") if self.converged else "NOT CONVERGED"
             kind = f"{self.response_type} orbit ({state}{lost})"
