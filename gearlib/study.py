@@ -792,7 +792,8 @@ def _branch(system, speeds, order, linear, solver_options, label, bar, first=Non
                     elif not responses:
                         response = _solved(system, rpm, None, linear_tried, solver_options)
                     elif not _on_period_1(trail[-1]):  # on an attractor at the speed before: follow it
-                        response = _attractor_continued(system, trail[-1], rpm, solver_options)
+                        response, followed, step = _attractor_followed(system, trail, rpm, step, solver_options)
+                        trail = followed or trail
                     else:
                         response, trail, step, jumped = _followed(system, trail, rpm, step, linear[i], linear_tried, solver_options)
                         stepped = not jumped
@@ -1275,11 +1276,18 @@ def _attractor_continued(system, last, rpm: float, solver_options):
     no stable orbit, and after a motion that is not periodic, the period-1
     orbit from ``last``'s state, and :func:`_attractor` where it is unstable.
     """
+    response, _, _ = _attractor_followed(system, [last], rpm, None, solver_options)
+    return response
+
+
+def _attractor_followed(system, trail: list, rpm: float, step, solver_options):
+    """:func:`_attractor_continued` with the branch's trail and step size kept: ``(response, trail, step)``."""
+    last = trail[-1]
     if last.periodic and last.period_multiple > 1:
-        followed, _, _ = _continued(system, [last], rpm, None, solver_options)
+        followed, trail, step = _continued(system, trail, rpm, step, solver_options)
         if followed is not None and followed.periodic:
-            return followed
-    return steady_state(system, rpm, initial_state=last.initial_state, **solver_options)
+            return followed, trail, step
+    return steady_state(system, rpm, initial_state=last.initial_state, **solver_options), None, None
 
 
 def _on_period_1(response) -> bool:
