@@ -11,6 +11,12 @@ machine slows both alike.  (The separation
 stands in for the deviations of gearlib.modification, which the
 static side computes; the dynamics take any (P, n) separations.)
 
+Since issue 24 the relieved sweep solves, in its instability band (about 15200-16600 rpm, where no
+period-1 orbit is stable: a principal parametric resonance of the mesh mode), the motion the gears
+settle on, a period-2 orbit, instead of reporting the unstable period-1 one; that costs more than
+issue 16's 2x, which was measured before the band's attractor was computed.  The speeds and the
+attractor are printed.
+
 Run:  .venv/bin/python benchmarks/bench_pair_contact.py [--repeats N]
 """
 
@@ -82,6 +88,12 @@ def main(argv=None) -> float:
     print(f"  with {RELIEF_AMOUNT * 1e6:.0f} um tip relief  : {t_modified:8.3f} s, {int(np.sum(sweep_modified.separated))} speeds separate, "
           f"peak DF {np.max(sweep_modified.dynamic_factor):.3f}")
     print(f"  ratio                  : {ratio:8.2f} x (target {TARGET_RATIO:g} x: {'meets' if ratio <= TARGET_RATIO else 'MISSES'})")
+    band = sweep_modified.response_type != "period-1"
+    if band.any():  # issue 24: where no period-1 orbit is stable the sweep solves the attractor, which issue 16's target predates
+        print(f"  the relieved sweep has no stable period-1 orbit at {int(band.sum())} speeds, "
+              f"{sweep_modified.speed_rpm[band].min():.0f}-{sweep_modified.speed_rpm[band].max():.0f} rpm: there it follows the "
+              f"attractor ({', '.join(sorted(set(sweep_modified.response_type[band])))}), DF up to "
+              f"{sweep_modified.dynamic_factor[band].max():.3f}")
     return ratio
 
 
