@@ -672,7 +672,9 @@ def sweep_stages(system: GearSystem, speeds_rpm, *, direction: str = "both", pro
     """:func:`speed_sweep` one branch at a time: an iterator of its results as they grow.
 
     For ``direction="both"`` it yields the branch swept up (a one-direction
-    :class:`SweepResult`, ``direction="up"``) as soon as it is solved, then
+    :class:`SweepResult`, ``direction="up"``) as soon as it is solved (where
+    it has speeds without a stable period-1 orbit, first with their unstable
+    orbits, then again with the attractors the gears settle on there), then
     the two-way result that adds the branch swept down to it (the upward
     branch is not solved again), and then, where the seeded search finds
     branches that neither continuation reaches, the result with them
@@ -707,8 +709,15 @@ def _stages(system, speeds, direction, progress, label, solver_options):
     first = None  # the first branch's (responses by speed index, continued flags by speed index)
     try:
         for name in ("up", "down") if direction == "both" else (direction,):
+            quick = direction == "both" and name == "up"  # the first picture: without the attractors, which can take seconds
             responses, continued, complete = _branch(system, speeds, orders[name], linear, solver_options, label, bar, first,
-                                                      linear_tried=batched)
+                                                      linear_tried=batched, attractors=not quick)
+            if quick and complete and not all(r.periodic for r in responses):
+                back = np.argsort(orders[name])
+                yield _sweep_result([responses[k] for k in back], label, name)  # unstable orbits where no period-1 one is stable
+                responses, continued, complete = _branch(system, speeds, orders[name], linear, solver_options, label, None, first,
+                                                          linear_tried=batched)
+                quick = False
             if complete and first is None:
                 first = _FirstBranch.of(orders[name], responses, continued)
             if not complete:
@@ -721,7 +730,7 @@ def _stages(system, speeds, direction, progress, label, solver_options):
             back = np.argsort(orders[name])
             by_index[name] = [responses[k] for k in back]
             branches[name] = dataclasses.replace(_sweep_result(by_index[name], label, name), continued=np.array(continued, dtype=bool)[back])
-            if direction == "both" and name == "up":
+            if quick:  # all periodic: the first picture is the run up itself
                 yield branches[name]
         if len(branches) == 2:
             yield _envelope(branches["up"], branches["down"], label)  # the two continuations; then the seeded search
@@ -750,7 +759,7 @@ def _stages(system, speeds, direction, progress, label, solver_options):
         yield only if direction != "both" else dataclasses.replace(only, complete=False)
 
 
-def _branch(system, speeds, order, linear, solver_options, label, bar, first=None, linear_tried=True) -> tuple[list, list, bool]:
+def _branch(system, speeds, order, linear, solver_options, label, bar, first=None, linear_tried=True, attractors=True) -> tuple[list, list, bool]:
     """One direction's responses in the order ``order`` solves them, whether each was continued, and whether it finished.
 
     ``continued[k]`` is True where ``responses[k]`` was reached by continuing
@@ -765,6 +774,9 @@ def _branch(system, speeds, order, linear, solver_options, label, bar, first=Non
     separating orbit (the same smooth piece of branch, which continuing back
     follows too).  Outside the bands of coexisting solutions that is half of
     the second branch's separating speeds.
+
+    Without ``attractors`` a speed with no stable period-1 orbit keeps the
+    unstable one (a quick first picture of a sweep; not the gears' motion).
 
     ``linear`` holds the batched linear solve's response at each speed
     (:func:`gearlib.dynamics.linear_steady_states`); with ``linear_tried``
@@ -797,7 +809,7 @@ def _branch(system, speeds, order, linear, solver_options, label, bar, first=Non
                     else:
                         response, trail, step, jumped = _followed(system, trail, rpm, step, linear[i], linear_tried, solver_options)
                         stepped = not jumped
-                    if not response.periodic:  # no stable period-1 orbit here: what the gears settle on instead
+                    if attractors and not response.periodic:  # no stable period-1 orbit here: what the gears settle on instead
                         response = _attractor(system, response, responses[-1] if responses else None, solver_options)
                         stepped = False  # an attractor is not continued (a second run does not reuse it)
                 except ValueError as exc:
