@@ -27,7 +27,7 @@ def test_stiffness_benchmark_reference_agrees():
 
 
 def test_study_and_dynamics_benchmarks_import():
-    for name in ("bench_dynamics", "bench_study"):
+    for name in ("bench_dynamics", "bench_study", "bench_branches"):
         module = load(name)
         assert callable(module.main)
 
