@@ -12,7 +12,7 @@ from hypothesis import strategies as st
 from gearlib.case import load_case
 from gearlib.cli import EXIT_BAD_INPUT, main
 from gearlib.dynamics import steady_state
-from gearlib.study import check_speeds, parameter_study, speed_sweep, vary
+from gearlib.study import RECORDED_ENVELOPE_TOLERANCE, check_speeds, parameter_study, speed_sweep, vary
 
 LBF = 4.4482216152605
 
@@ -447,5 +447,10 @@ def test_the_envelope_does_not_depend_on_the_grid_or_the_range(system, damping_r
                    FINE_GRID[(FINE_GRID >= 5000) & (FINE_GRID <= 9000)]):
         other = speed_sweep(damped, speeds)
         shared = np.isin(FINE_GRID, speeds)
-        np.testing.assert_allclose(other.dynamic_factor, fine.dynamic_factor[shared], rtol=1e-6,
-                                   err_msg=f"{speeds.size} speeds, {speeds[0]:.0f}-{speeds[-1]:.0f} rpm")
+        # a recorded envelope (no periodic orbit stable there) is a sample of its attractor: study.RECORDED_ENVELOPE_TOLERANCE
+        recorded = (other.response_type == "not periodic") | (fine.response_type[shared] == "not periodic")
+        tolerance = np.where(recorded, RECORDED_ENVELOPE_TOLERANCE, 1e-6)
+        difference = np.abs(other.dynamic_factor - fine.dynamic_factor[shared])
+        bad = difference > tolerance * fine.dynamic_factor[shared]
+        assert not bad.any(), (f"{speeds.size} speeds, {speeds[0]:.0f}-{speeds[-1]:.0f} rpm: at {speeds[bad]} rpm "
+                               f"{other.dynamic_factor[bad]} against the fine grid's {fine.dynamic_factor[shared][bad]}")
