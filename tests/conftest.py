@@ -225,3 +225,14 @@ def pytest_terminal_summary(terminalreporter):
         for line in record["output"].splitlines():
             if "Executed notebook in" in line:  # myst-nb's "<path>: Executed notebook in N seconds"
                 terminalreporter.write_line("  " + line.strip())
+
+
+def load_benchmark(name: str):
+    """The module ``benchmarks/<name>.py`` (the benchmarks are scripts, not a package), registered under ``name``."""
+    import importlib.util
+
+    spec = importlib.util.spec_from_file_location(name, ROOT / "benchmarks" / f"{name}.py")
+    module = importlib.util.module_from_spec(spec)
+    sys.modules[name] = module
+    spec.loader.exec_module(module)
+    return module

@@ -12,13 +12,10 @@ The independent reference is scipy's solve_ivp integrating the same equations fr
 """
 
 import dataclasses
-import importlib.util
 import json
 import math
-import sys
 import time
 import warnings
-from pathlib import Path
 
 import numpy as np
 import pytest
@@ -30,22 +27,13 @@ from gearlib.dynamics import (ATTRACTOR_RECORDED_PERIODS, BifurcationDiagram, Co
                               steady_state)
 from gearlib.dynamics.propagation import _period_raw, _Propagators, _recording_of
 from gearlib.dynamics.system import _scale
+from conftest import load_benchmark
 
-BENCHMARKS = Path(__file__).resolve().parents[1] / "benchmarks"
 BAND_SPEED = 16000.0  # [rpm] inside issue 24's band (about 15250-16500 rpm)
 OUTSIDE_BAND = (12000.0, 14000.0, 15000.0, 17000.0, 20000.0)  # [rpm] where the period-1 orbit is stable (issue 24)
 
 
-def _bench():
-    """benchmarks/bench_pair_contact.py: its synthetic tip relief is issue 24's test system."""
-    spec = importlib.util.spec_from_file_location("bench_pair_contact", BENCHMARKS / "bench_pair_contact.py")
-    module = importlib.util.module_from_spec(spec)
-    sys.modules["bench_pair_contact"] = module
-    spec.loader.exec_module(module)
-    return module
-
-
-bench = _bench()
+bench = load_benchmark("bench_pair_contact")
 
 
 @pytest.fixture(scope="module")

@@ -8,10 +8,7 @@ solved here independently by root finding; and scipy's solve_ivp integrating the
 pair arrays (gearlib.dynamics.reference_response)."""
 
 import dataclasses
-import importlib.util
-import sys
 import warnings
-from pathlib import Path
 
 import numpy as np
 import pytest
@@ -28,20 +25,11 @@ from gearlib.dynamics.propagation import _interval_pair_forces, _period_raw, _Pr
 from gearlib.dynamics.response import _build_responses, _response
 from gearlib.dynamics.system import _scale
 from gearlib.study import speed_sweep
-
-BENCHMARKS = Path(__file__).resolve().parents[1] / "benchmarks"
-
-
-def _bench():
-    """benchmarks/bench_pair_contact.py: its synthetic tip relief is the one the speed target is measured with."""
-    spec = importlib.util.spec_from_file_location("bench_pair_contact", BENCHMARKS / "bench_pair_contact.py")
-    module = importlib.util.module_from_spec(spec)
-    sys.modules["bench_pair_contact"] = module
-    spec.loader.exec_module(module)
-    return module
+from conftest import load_benchmark
 
 
-bench = _bench()
+
+bench = load_benchmark("bench_pair_contact")
 
 
 @pytest.fixture(scope="module")

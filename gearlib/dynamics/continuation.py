@@ -18,7 +18,6 @@ convergence scales of the state and by the starting speed.
 
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass
 
 import numpy as np
