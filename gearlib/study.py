@@ -1020,18 +1020,19 @@ def _is_known(system, response, known: list) -> bool:
 def _next_on_branch(system, trail: list, rpm: float, step, solver_options):
     """A seeded branch followed from ``trail[-1]`` to ``rpm``: ``(response, trail, step)``, the response None where it ends.
 
-    A period-1 orbit is continued (:func:`_continued`; a fold ends the
-    branch), an attractor followed (:func:`_attractor_continued`); where the
-    period-1 orbit reached is not stable, the attractor there
-    (:func:`_attractor`).
+    A period-1 or period-k orbit is continued (:func:`_continued`; a fold
+    ends the branch: a seeded branch does not jump, since where it would
+    land depends on the grid); after a recorded attractor, the period-1
+    orbit from its state; where the period-1 orbit reached is not stable,
+    the attractor there (:func:`_attractor`).
     """
     last = trail[-1]
-    if _on_period_1(last):
+    if _on_period_1(last) or last.periodic:  # a period-1 or period-k orbit: continued, and a fold ends the branch
         response, trail, step = _continued(system, trail, rpm, step, solver_options)
         if response is None:
             return None, trail, None
-    else:
-        response = _attractor_continued(system, last, rpm, solver_options)
+    else:  # a recorded attractor: the period-1 orbit from its state, or the attractor again
+        response = steady_state(system, rpm, initial_state=last.initial_state, **solver_options)
         trail, step = [response], None
     if not response.periodic:
         response = _attractor(system, response, last, solver_options)
@@ -1054,6 +1055,18 @@ the branch ends there (a fold of the response curve, located to this fraction), 
 jumps. [-]"""
 MAX_CONTINUATION_STEPS = 400
 """Most steps one continuation between two reported speeds may take (a bound on the work). [-]"""
+
+
+CONTINUATION_RELATIVE = 0.1
+"""For a large orbit, the largest predictor miss a continuation step accepts, as a fraction of the orbit's
+size (:func:`_amplitude`, in the same scales): a rattle across the backlash tens of static deflections
+wide changes by more than :data:`CONTINUATION_DISTANCE` in any step short enough to follow it, while a
+jump to another orbit misses by about the orbit's own size.  The step aims at a tenth of it. [-]"""
+
+
+def _amplitude(system, response) -> float:
+    """Size of ``response``'s orbit: the largest entry of its state at the start of a mesh period, in the state's convergence scales. [-]"""
+    return float(np.max(np.abs(response.initial_state[:6]) / _scale(system, response.speed_rpm)))
 
 
 def _miss(system, response, start) -> float:
@@ -1088,8 +1101,8 @@ def _continued(system, trail: list, rpm: float, step, solver_options):
     predicted (:data:`CONTINUATION_TARGET`), so a coarse grid follows a
     branch as a fine one does.  A step is accepted where Newton, started on
     the secant prediction from the branch's last two orbits, converges to an
-    orbit within :data:`CONTINUATION_DISTANCE` of it; otherwise it is
-    halved.  The orbit may be unstable: a branch that loses its stability
+    orbit within :data:`CONTINUATION_DISTANCE` of it (or, for a large orbit,
+    :data:`CONTINUATION_RELATIVE` of its size); otherwise it is halved.  The orbit may be unstable: a branch that loses its stability
     without turning (a period doubling, a torus) goes on, and the caller
     looks for what the gears do there (:func:`_attractor`).  Where even :data:`MIN_CONTINUATION_STEP` fails the branch has
     ended (a fold): the response is None, ``trail[-1]`` the last orbit on it.
@@ -1123,12 +1136,14 @@ def _continued(system, trail: list, rpm: float, step, solver_options):
             response = periodic_orbit(system, speed, period_multiple=multiple, initial_state=start, **orbit_options)
             if response.periodic and response.period_multiple != multiple:
                 return response, [response], None  # the period-k branch has joined a stable orbit of a shorter period: out of its band
+        amplitude = _amplitude(system, trail[-1])
+        allowed, target = max(CONTINUATION_DISTANCE, CONTINUATION_RELATIVE * amplitude), max(CONTINUATION_TARGET, 0.1 * CONTINUATION_RELATIVE * amplitude)
         miss = _miss(system, response, start) if response.converged else math.inf
-        if miss <= CONTINUATION_DISTANCE and not (response.stable or (multiple == 1 and _loses_stability_without_turning(system, response))):
+        if miss <= allowed and not (response.stable or (multiple == 1 and _loses_stability_without_turning(system, response))):
             miss = math.inf  # unstable by a multiplier through +1: past a fold, on the branch between (not followed)
-        if miss <= CONTINUATION_DISTANCE:  # on the branch (one that loses its stability without turning is followed on)
+        if miss <= allowed:  # on the branch (one that loses its stability without turning is followed on)
             trail = [trail[-1], response]
-            size *= min(2.0, max(0.5, math.sqrt(CONTINUATION_TARGET / max(miss, 1e-12))))
+            size *= min(2.0, max(0.5, math.sqrt(target / max(miss, 1e-12))))
             if speed == rpm:
                 return response, trail, size
             continue
@@ -1229,11 +1244,13 @@ def _seeded_branches(system, speeds, known: list, solver_options) -> list:
     stable orbit is followed both ways over the sweep's speeds
     (:func:`_next_on_branch`: continuation, or the attractor where no
     period-1 orbit is stable) until its branch ends (a fold) or joins a
-    branch already known (:func:`_is_known`).  Returns one
-    ``{index: response}`` per new branch.
+    branch already known (:func:`_is_known`): a run's, or a seeded one that
+    goes on from there (one that was cut short there is taken over).
+    Returns one ``{index: response}`` per new branch.
     """
     ascending = np.argsort(speeds, kind="stable")
     branches = []
+    runs = [list(responses) for responses in known]  # the two runs' solutions at each speed
     lattice = seed_speeds(system, float(speeds.min()), float(speeds.max()))
     batched = solver_options.get("method", "shooting") == "shooting"
     linear = linear_steady_states(system, lattice, substeps=solver_options.get("substeps")) if batched else [None] * lattice.size
@@ -1248,11 +1265,19 @@ def _seeded_branches(system, speeds, known: list, solver_options) -> list:
             below = ascending[speeds[ascending] < rpm][::-1]
             for indices in (above, below):
                 trail, step = [found], None
-                for j in indices:
+                for position, j in enumerate(indices):
                     j = int(j)
                     response, trail, step = _next_on_branch(system, trail, float(speeds[j]), step, solver_options)
-                    if response is None or _is_known(system, response, known[j]):
-                        break  # the branch ends (a fold), or it joins one already known from here on
+                    if response is None:
+                        break  # the branch ends (a fold)
+                    if _is_known(system, response, runs[j]):
+                        break  # it joins a run's branch, which follows it from here on
+                    joined = [other for other in branches if j in other and _is_known(system, response, [other[j]])]
+                    if joined:  # it joins a seeded branch: that one follows it on, unless it was cut short here
+                        following = int(indices[position + 1]) if position + 1 < len(indices) else None
+                        if following is None or any(following in other for other in joined):
+                            break
+                        continue
                     branch[j] = response
                     known[j].append(response)
             if branch:

@@ -432,15 +432,15 @@ def test_sweep_stages_give_the_upward_branch_first_then_the_same_two_way_sweep(s
 FINE_GRID = np.linspace(500, 16000, 401)  # 38.75 rpm apart; the coarse grids below are subsets of it
 
 
-@pytest.mark.parametrize("damping_ratio", [0.05, 0.10, 0.20])
+@pytest.mark.parametrize("damping_ratio", [0.04, 0.05, 0.10, 0.20])
 def test_the_envelope_does_not_depend_on_the_grid_or_the_range(system, damping_ratio):
     """Issue 24, finding 1: on nasa-baseline at a mesh damping ratio of 0.05 the 125-speed chapter-5 grid
     reported 1.33 at 2125 rpm where a 100 rpm grid found a stable solution of about 7.0 (the continuation's
     step was the grid).  Now a coarse grid's (51 and 101 speeds) and a sub-range's envelopes equal the
     fine grid's (401 speeds) at every speed they share, to the solver's tolerance, for mesh damping ratios
-    0.05-0.20.  (At 0.02-0.04 the model holds several coexisting period-k and non-periodic attractors
-    below 3000 rpm and rattles across the backlash near 5000 and 15000 rpm; which of them the search
-    reaches still depends on the grid at 1-22 of the 401 speeds: see the README.)"""
+    0.04-0.20.  (At 0.02 and 0.03 the model holds several coexisting period-k and non-periodic attractors
+    below 4000 rpm; which of them the runs reach still depends on the grid at 1-3 of the 401 speeds: see
+    the README.)"""
     damped = dataclasses.replace(system, mesh_damping_ratio=damping_ratio)
     fine = speed_sweep(damped, FINE_GRID)
     for speeds in (FINE_GRID[::8], FINE_GRID[::4], FINE_GRID[(FINE_GRID >= 1000) & (FINE_GRID <= 4600)],
