@@ -1357,6 +1357,23 @@ def figure_response_contour(sweep, pair=None) -> Figure:
     return fig
 
 
+LOG_SCALE_RATIO = 20.0
+"""Where the largest dynamic factor of a figure exceeds this many times the smallest (a rattle across
+the backlash beside ordinary resonances), its axis is logarithmic, so that every curve stays
+readable; otherwise linear from zero. [-]"""
+
+
+def dynamic_factor_scale(ax, factors) -> None:
+    """A linear dynamic-factor axis from zero, or a logarithmic one where the curves span more than :data:`LOG_SCALE_RATIO`."""
+    values = np.concatenate([np.ravel(f) for f in factors])
+    values = values[np.isfinite(values) & (values > 0)]
+    if values.size and values.max() > LOG_SCALE_RATIO * values.min():
+        ax.set_yscale("log")
+        ax.set_ylabel(ax.get_ylabel().split(" (")[0] + (" (envelope)" if " (envelope" in ax.get_ylabel() else "") + ", log scale")
+    else:
+        ax.set_ylim(bottom=0)
+
+
 def figure_parameter_effect(results: dict, parameter_label: str, number: str, title: str) -> Figure:
     """Figures III.7-III.11 (reproduced): dynamic factor against speed for each parameter value.
 
@@ -1372,7 +1389,7 @@ def figure_parameter_effect(results: dict, parameter_label: str, number: str, ti
         ax.plot(sweep.speed_rpm, sweep.dynamic_factor, lw=1.6, label=label)
     ax.set_xlabel("pinion speed [rpm]")
     ax.set_ylabel("dynamic factor" + (" (envelope of every stable solution found)" if any(s.direction == "both" for s in results.values()) else ""))
-    ax.set_ylim(bottom=0)
+    dynamic_factor_scale(ax, [sweep.dynamic_factor for sweep in results.values()])
     # below the axes: inside, a legend can cover a peak
     handles, labels = ax.get_legend_handles_labels()
     fig.legend(handles, labels, fontsize=FONT_SMALL, loc="outside lower center", ncol=1 if max(map(len, labels)) > 40 else 2)

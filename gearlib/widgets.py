@@ -19,6 +19,7 @@ import base64
 import dataclasses
 import gc
 import html
+import math
 import re
 import struct
 import tempfile
@@ -926,7 +927,9 @@ class Explorer:
 
         def draw_frame(i):
             self._show(*outcomes[i])
-            for name, (xlim, ylim) in limits.items():
+            for name, (xlim, ylim, log) in limits.items():  # a panel logarithmic in any frame is so in all
+                if log:
+                    self.axes[name].set_yscale("log")
                 self.axes[name].set_xlim(xlim)
                 self.axes[name].set_ylim(ylim)
             no_result = "  (no result: see the figure)" if outcomes[i][1] else ""
@@ -952,7 +955,8 @@ class Explorer:
         return page, outcomes
 
     def _common_limits(self, outcomes) -> dict:
-        """For each panel, the x and y limits that hold every frame's drawing."""
+        """For each panel, ``(xlim, ylim, log)``: the limits that hold every frame's drawing, and whether its y axis is
+        logarithmic in any frame (then in all, from the logarithmic frames' lowest bottom)."""
         spans = {}
         for result, message in outcomes:
             if result is None:
@@ -960,9 +964,12 @@ class Explorer:
             self._show(result, message)
             for name, ax in self.axes.items():
                 (x0, x1), (y0, y1) = ax.get_xlim(), ax.get_ylim()
-                old = spans.get(name, ((x0, x1), (y0, y1)))
-                spans[name] = ((min(old[0][0], x0), max(old[0][1], x1)), (min(old[1][0], y0), max(old[1][1], y1)))
-        return spans
+                span = spans.setdefault(name, {"x0": x0, "x1": x1, "y1": y1, "linear": math.inf, "log": math.inf})
+                span["x0"], span["x1"], span["y1"] = min(span["x0"], x0), max(span["x1"], x1), max(span["y1"], y1)
+                kind = "log" if ax.get_yscale() == "log" else "linear"
+                span[kind] = min(span[kind], y0)
+        return {name: ((span["x0"], span["x1"]), (span["log"] if math.isfinite(span["log"]) else span["linear"], span["y1"]),
+                       math.isfinite(span["log"])) for name, span in spans.items()}
 
     def _ipython_display_(self):
         from IPython.display import display
@@ -1677,7 +1684,8 @@ class StudyExplorer(SweepingExplorer):
         plotting.draw_branches(ax, sweep, color="C0", label=sweep.label)
         ax.set_xlabel("pinion speed [rpm]")
         ax.set_ylabel("dynamic factor")
-        ax.set_ylim(bottom=0)
+        ax.set_yscale("linear")
+        plotting.dynamic_factor_scale(ax, [base.dynamic_factor, sweep.dynamic_factor])
         ax.legend(fontsize=plotting.FONT_SMALL, loc="upper right")
         rows = [(p.kind + " resonance", f"{p.speed_rpm:.0f} rpm, DF {p.dynamic_factor:.3f}") for p in sweep.peaks if p.kind != "other"]
         rows += [("two solutions", f"{low:.0f}-{high:.0f} rpm") for low, high in sweep.bands]
