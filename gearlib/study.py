@@ -797,7 +797,7 @@ def _branch(system, speeds, order, linear, solver_options, label, bar, first=Non
                     if bar is not None:
                         bar.update()
                     continue
-                stepped = True
+                stepped, chain = True, None
                 try:
                     if linear[i] is not None and (not responses or not responses[-1].separated):
                         response = linear[i]  # in contact here and at the speed before: one linear solve
@@ -806,11 +806,13 @@ def _branch(system, speeds, order, linear, solver_options, label, bar, first=Non
                     elif not _on_period_1(trail[-1]):  # on an attractor at the speed before: follow it
                         response, followed, step = _attractor_followed(system, trail, rpm, step, solver_options)
                         trail = followed or trail
+                        chain = followed[-1] if followed and followed[-1] is not response else None
                     else:
                         response, trail, step, jumped = _followed(system, trail, rpm, step, linear[i], linear_tried, solver_options)
                         stepped = not jumped
-                    if attractors and not response.periodic:  # no stable period-1 orbit here: what the gears settle on instead
-                        response = _attractor(system, response, responses[-1] if responses else None, solver_options)
+                    if attractors and not response.periodic and response.response_type == "period-1":  # no stable orbit: what the gears settle on
+                        before = trail[-1] if trail and trail[-1].speed_rpm != rpm else (responses[-1] if responses else None)
+                        response, chain = _entered(system, response, before, solver_options)
                         stepped = False  # an attractor is not continued (a second run does not reuse it)
                 except ValueError as exc:
                     if not label or type(exc) is not ValueError:  # keep subclasses (CaseError) as they are
@@ -818,7 +820,9 @@ def _branch(system, speeds, order, linear, solver_options, label, bar, first=Non
                     raise ValueError(f"{label}: {exc}") from exc
                 continued.append(bool(responses) and stepped)
                 responses.append(response)
-                if not stepped or not trail or trail[-1] is not response:
+                if chain is not None:
+                    trail = [chain]  # a recorded attractor is carried on from its last lattice speed, not from the grid's
+                elif not stepped or not trail or trail[-1] is not response:
                     trail = [response]  # a new piece of branch starts here
                 if bar is not None:
                     bar.update()
@@ -1318,13 +1322,92 @@ def _attractor_continued(system, last, rpm: float, solver_options):
 
 
 def _attractor_followed(system, trail: list, rpm: float, step, solver_options):
-    """:func:`_attractor_continued` with the branch's trail and step size kept: ``(response, trail, step)``."""
+    """:func:`_attractor_continued` with the branch's trail and step size kept: ``(response, trail, step)``.
+
+    A recorded attractor is carried on through the speed lattice (:func:`_carried`); the trail returned
+    then ends with the attractor at the last lattice speed before ``rpm``, from which the next speed goes on.
+    """
     last = trail[-1]
     if last.periodic and last.period_multiple > 1:
         followed, trail, step = _continued(system, trail, rpm, step, solver_options)
         if followed is not None and followed.periodic:
             return followed, trail, step
+    if last.response_type == "not periodic":
+        response, chain = _carried(system, last, rpm, solver_options)
+        return response, [chain], None
     return steady_state(system, rpm, initial_state=last.initial_state, **solver_options), None, None
+
+
+CARRY_SPACING = 1.01
+"""Ratio of the speeds through which a recorded attractor (no periodic orbit stable) is carried from one
+reported speed to the next: ``CARRY_SPACING**k`` rpm, fixed in absolute speed, so that the motion a run
+arrives with at a speed does not depend on the grid. [-]"""
+
+
+def _carried(system, last, rpm: float, solver_options):
+    """A recorded attractor ``last`` carried to ``rpm`` through the lattice ``CARRY_SPACING**k``: ``(response, chain)``.
+
+    At each lattice speed between the two the gears settle from the motion at the one before (the
+    period-1 orbit from its state where that is stable, :func:`_attractor` otherwise); ``chain`` is the
+    motion at the last lattice speed, ``response`` the one at ``rpm`` reached from it.
+    """
+    low, high = sorted((last.speed_rpm, rpm))
+    first, end = math.floor(math.log(low) / math.log(CARRY_SPACING)) + 1, math.ceil(math.log(high) / math.log(CARRY_SPACING)) - 1
+    lattice = CARRY_SPACING ** np.arange(first, end + 1, dtype=float)
+    lattice = lattice[(lattice > low) & (lattice < high)]
+    if rpm < last.speed_rpm:
+        lattice = lattice[::-1]
+    chain = last
+    for speed in lattice:
+        chain = _settled_on(system, chain, float(speed), solver_options)
+    return _settled_on(system, chain, rpm, solver_options), chain
+
+
+def _settled_on(system, before, rpm: float, solver_options):
+    """What the gears settle on at ``rpm`` from the motion ``before`` (at a nearby speed)."""
+    response = steady_state(system, rpm, initial_state=before.initial_state, **solver_options)
+    return response if response.periodic else _attractor(system, response, before, solver_options)
+
+
+def _entered(system, unstable, before, solver_options):
+    """Where the run loses its stable period-1 orbit: the attractor at ``unstable``'s speed, ``(response, chain)``.
+
+    Where ``before`` is the stable period-1 orbit at the speed before and ``unstable`` a converged unstable
+    one, the speed of the loss of stability is located between them (to :data:`MIN_CONTINUATION_STEP` of
+    the speed, by halving), the attractor is found there, from the unstable orbit, and carried on to
+    ``unstable``'s speed (continued on its k-fold map, or through the lattice where it is not periodic),
+    so that where the run enters the attractor does not depend on the grid.  ``chain`` is the motion a
+    recorded attractor is carried on from (None otherwise).
+    """
+    rpm = unstable.speed_rpm
+    if before is None or not _on_period_1(before) or not unstable.converged:
+        response = _attractor(system, unstable, before, solver_options)
+        return response, (response if response.response_type == "not periodic" else None)
+    stable, lost = before, unstable
+    for _ in range(40):  # halving: a bounded loop
+        if abs(lost.speed_rpm - stable.speed_rpm) <= MIN_CONTINUATION_STEP * lost.speed_rpm:
+            break
+        middle = 0.5 * (stable.speed_rpm + lost.speed_rpm)
+        ratio = (middle - stable.speed_rpm) / (lost.speed_rpm - stable.speed_rpm)
+        start = stable.initial_state + ratio * (lost.initial_state - stable.initial_state)
+        found = steady_state(system, middle, initial_state=start, **solver_options)
+        if not found.converged or _miss(system, found, start) > max(CONTINUATION_DISTANCE, CONTINUATION_RELATIVE * _amplitude(system, stable)):
+            break  # not the same branch between them: keep what is located
+        if found.stable:
+            stable = found
+        else:
+            lost = found
+    attractor = _attractor(system, lost, stable, solver_options)
+    if lost.speed_rpm == rpm:
+        return attractor, (attractor if attractor.response_type == "not periodic" else None)
+    if attractor.response_type == "not periodic":
+        return _carried(system, attractor, rpm, solver_options)
+    if attractor.periodic:
+        followed, _, _ = _continued(system, [attractor], rpm, None, solver_options)
+        if followed is not None and followed.periodic:
+            return followed, None
+    response = _attractor(system, unstable, before, solver_options)
+    return response, (response if response.response_type == "not periodic" else None)
 
 
 def _on_period_1(response) -> bool:
