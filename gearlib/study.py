@@ -188,8 +188,7 @@ class SweepResult:
     def attracting(self) -> np.ndarray:
         """Whether each speed's solution is what the gears settle on: converged and stable, or a
         recorded attractor (``response_type`` "not periodic")."""
-        periodic = self.converged & self.stable
-        return periodic if self.response_type is None else periodic | (self.response_type == "not periodic")
+        return _attracting(self.converged, self.stable, self.response_type)
 
     @property
     def dynamic_factor_up(self) -> np.ndarray | None:
@@ -734,11 +733,11 @@ def _stages(system, speeds, direction, progress, label, solver_options):
                 yield branches[name]
         if len(branches) == 2:
             yield _envelope(branches["up"], branches["down"], label)  # the two continuations; then the seeded search
-            known = [[r for r in (by_index["up"][i], by_index["down"][i]) if r.attracting] for i in range(speeds.size)]
+            runs = [[r for r in (by_index["up"][i], by_index["down"][i]) if r.attracting] for i in range(speeds.size)]
             try:
                 with warnings.catch_warnings(), _one_blas_thread():
                     warnings.simplefilter("ignore", ConvergenceWarning)
-                    seeded = _seeded_branches(system, speeds, known, solver_options)
+                    seeded = _seeded_branches(system, speeds, runs, solver_options)
             except ValueError as exc:
                 if not label or type(exc) is not ValueError:
                     raise
@@ -1031,13 +1030,12 @@ def _next_on_branch(system, trail: list, rpm: float, step, solver_options):
     the attractor there (:func:`_attractor`).
     """
     last = trail[-1]
-    if _on_period_1(last) or last.periodic:  # a period-1 or period-k orbit: continued, and a fold ends the branch
-        response, trail, step = _continued(system, trail, rpm, step, solver_options)
-        if response is None:
-            return None, trail, None
-    else:  # a recorded attractor: the period-1 orbit from its state, or the attractor again
-        response = steady_state(system, rpm, initial_state=last.initial_state, **solver_options)
-        trail, step = [response], None
+    if not last.periodic:  # a recorded attractor: the period-1 orbit from its state, or the attractor again
+        response = _settled_on(system, last, rpm, solver_options)
+        return (response if response.attracting else None), [response], None
+    response, trail, step = _continued(system, trail, rpm, step, solver_options)  # a period-1 or period-k orbit
+    if response is None:
+        return None, trail, None  # a fold ends the branch
     if not response.periodic:
         response = _attractor(system, response, last, solver_options)
         trail, step = [response], None
@@ -1073,9 +1071,10 @@ def _amplitude(system, response) -> float:
     return float(np.max(np.abs(response.initial_state[:6]) / _scale(system, response.speed_rpm)))
 
 
-def _miss(system, response, start) -> float:
-    """Distance of ``response``'s orbit from the predicted ``start``, in the state's convergence scales. [-]"""
-    return float(np.max(np.abs(response.initial_state[:6] - start[:6]) / _scale(system, response.speed_rpm)))
+def _allowed_miss(system, orbit) -> float:
+    """The largest predictor miss a continuation step from ``orbit`` accepts: :data:`CONTINUATION_DISTANCE`, or
+    :data:`CONTINUATION_RELATIVE` of a large orbit's size (:func:`_amplitude`). [-]"""
+    return max(CONTINUATION_DISTANCE, CONTINUATION_RELATIVE * _amplitude(system, orbit))
 
 
 def _loses_stability_without_turning(system, orbit) -> bool:
@@ -1140,9 +1139,9 @@ def _continued(system, trail: list, rpm: float, step, solver_options):
             response = periodic_orbit(system, speed, period_multiple=multiple, initial_state=start, **orbit_options)
             if response.periodic and response.period_multiple != multiple:
                 return response, [response], None  # the period-k branch has joined a stable orbit of a shorter period: out of its band
-        amplitude = _amplitude(system, trail[-1])
-        allowed, target = max(CONTINUATION_DISTANCE, CONTINUATION_RELATIVE * amplitude), max(CONTINUATION_TARGET, 0.1 * CONTINUATION_RELATIVE * amplitude)
-        miss = _miss(system, response, start) if response.converged else math.inf
+        allowed = _allowed_miss(system, trail[-1])
+        target = CONTINUATION_TARGET * allowed / CONTINUATION_DISTANCE  # a tenth of the allowed miss
+        miss = _state_distance(system, response.initial_state, start, speed) if response.converged else math.inf
         if miss <= allowed and not (response.stable or (multiple == 1 and _loses_stability_without_turning(system, response))):
             miss = math.inf  # unstable by a multiplier through +1: past a fold, on the branch between (not followed)
         if miss <= allowed:  # on the branch (one that loses its stability without turning is followed on)
@@ -1236,11 +1235,11 @@ def _state_distance(system, a: np.ndarray, b: np.ndarray, rpm: float) -> float:
     return float(np.max(np.abs(a[:6] - b[:6]) / _scale(system, rpm)))
 
 
-def _seeded_branches(system, speeds, known: list, solver_options) -> list:
+def _seeded_branches(system, speeds, runs: list, solver_options) -> list:
     """Branches that the two continuations of a sweep do not reach, found from seeded starts.
 
-    ``known[i]`` lists the periodic responses known at ``speeds[i]`` (the up
-    and down branches'); it is extended with each new branch's.  At each
+    ``runs[i]`` lists the attracting responses of the two runs (up and
+    down) at ``speeds[i]``.  At each
     seed speed (:func:`seed_speeds`) each of :func:`seed_states` is advanced
     :data:`SEED_SCREEN_PERIODS` periods; one that is not then settling onto
     the orbit reached from the static state there, or onto one found from
@@ -1254,7 +1253,6 @@ def _seeded_branches(system, speeds, known: list, solver_options) -> list:
     """
     ascending = np.argsort(speeds, kind="stable")
     branches = []
-    runs = [list(responses) for responses in known]  # the two runs' solutions at each speed
     lattice = seed_speeds(system, float(speeds.min()), float(speeds.max()))
     batched = solver_options.get("method", "shooting") == "shooting"
     linear = linear_steady_states(system, lattice, substeps=solver_options.get("substeps")) if batched else [None] * lattice.size
@@ -1283,7 +1281,6 @@ def _seeded_branches(system, speeds, known: list, solver_options) -> list:
                             break
                         continue
                     branch[j] = response
-                    known[j].append(response)
             if branch:
                 branches.append(branch)
     return branches
@@ -1306,25 +1303,16 @@ def _attractor(system, orbit, before, solver_options, start=None):
     return attractor_response(system, orbit.speed_rpm, initial_state=start, orbit=orbit, **options)
 
 
-def _attractor_continued(system, last, rpm: float, solver_options):
-    """The branch at ``rpm`` where the gears were on the attractor ``last`` at the speed before.
-
-    A period-k orbit is continued on its k-fold period map
-    (:func:`_continued`, by :func:`gearlib.dynamics.attractor.periodic_orbit`
-    in steps of its own size); that solve lands on a stable period-1 orbit
-    where the branch leaves the band (a period-1 orbit is a fixed point of
-    the k-fold map too).  Where it finds
-    no stable orbit, and after a motion that is not periodic, the period-1
-    orbit from ``last``'s state, and :func:`_attractor` where it is unstable.
-    """
-    response, _, _ = _attractor_followed(system, [last], rpm, None, solver_options)
-    return response
-
-
 def _attractor_followed(system, trail: list, rpm: float, step, solver_options):
-    """:func:`_attractor_continued` with the branch's trail and step size kept: ``(response, trail, step)``.
+    """The branch at ``rpm`` where the gears were on the attractor ``trail[-1]`` at the speed before: ``(response, trail, step)``.
 
-    A recorded attractor is carried on through the speed lattice (:func:`_carried`); the trail returned
+    A period-k orbit is continued on its k-fold period map (:func:`_continued`,
+    by :func:`gearlib.dynamics.attractor.periodic_orbit` in steps of its own
+    size), the branch's trail and step size kept; that solve lands on a stable
+    period-1 orbit where the branch leaves the band (a period-1 orbit is a
+    fixed point of the k-fold map too).  Where it finds no stable orbit, the
+    period-1 orbit from its state (:func:`_attractor` where that is unstable,
+    by the caller).  A recorded attractor is carried on through the speed lattice (:func:`_carried`); the trail returned
     then ends with the attractor at the last lattice speed before ``rpm``, from which the next speed goes on.
     """
     last = trail[-1]
@@ -1382,7 +1370,7 @@ def _entered(system, unstable, before, solver_options):
     rpm = unstable.speed_rpm
     if before is None or not _on_period_1(before) or not unstable.converged:
         response = _attractor(system, unstable, before, solver_options)
-        return response, (response if response.response_type == "not periodic" else None)
+        return response, _chain_of(response)
     stable, lost = before, unstable
     for _ in range(40):  # halving: a bounded loop
         if abs(lost.speed_rpm - stable.speed_rpm) <= MIN_CONTINUATION_STEP * lost.speed_rpm:
@@ -1391,7 +1379,7 @@ def _entered(system, unstable, before, solver_options):
         ratio = (middle - stable.speed_rpm) / (lost.speed_rpm - stable.speed_rpm)
         start = stable.initial_state + ratio * (lost.initial_state - stable.initial_state)
         found = steady_state(system, middle, initial_state=start, **solver_options)
-        if not found.converged or _miss(system, found, start) > max(CONTINUATION_DISTANCE, CONTINUATION_RELATIVE * _amplitude(system, stable)):
+        if not found.converged or _state_distance(system, found.initial_state, start, middle) > _allowed_miss(system, stable):
             break  # not the same branch between them: keep what is located
         if found.stable:
             stable = found
@@ -1399,7 +1387,7 @@ def _entered(system, unstable, before, solver_options):
             lost = found
     attractor = _attractor(system, lost, stable, solver_options)
     if lost.speed_rpm == rpm:
-        return attractor, (attractor if attractor.response_type == "not periodic" else None)
+        return attractor, _chain_of(attractor)
     if attractor.response_type == "not periodic":
         return _carried(system, attractor, rpm, solver_options)
     if attractor.periodic:
@@ -1407,7 +1395,12 @@ def _entered(system, unstable, before, solver_options):
         if followed is not None and followed.periodic:
             return followed, None
     response = _attractor(system, unstable, before, solver_options)
-    return response, (response if response.response_type == "not periodic" else None)
+    return response, _chain_of(response)
+
+
+def _chain_of(response):
+    """``response`` where it is a recorded attractor (a run carries it on from there, :func:`_carried`), else None."""
+    return response if response.response_type == "not periodic" else None
 
 
 def _on_period_1(response) -> bool:
@@ -1520,7 +1513,8 @@ def _envelope(up: SweepResult, down: SweepResult, label: str, others=()) -> Swee
         for k, i in enumerate(indices):
             if not other.attracting[k]:
                 continue
-            if _row_attracting(rows, i) and rows["dynamic_factor"][i] >= other.dynamic_factor[k]:
+            here = _attracting(rows["converged"][i], rows["stable"][i], rows["response_type"][i] if "response_type" in rows else None)
+            if here and rows["dynamic_factor"][i] >= other.dynamic_factor[k]:
                 continue
             for name, values in rows.items():
                 values[i] = getattr(other, name)[k]
@@ -1528,10 +1522,10 @@ def _envelope(up: SweepResult, down: SweepResult, label: str, others=()) -> Swee
     return dataclasses.replace(result, **rows, others=tuple(other for _, other in others), envelope_branch=branch.astype(str))
 
 
-def _row_attracting(rows: dict, i: int) -> bool:
-    """:attr:`SweepResult.attracting` of row ``i`` of an envelope's arrays ``rows``."""
-    recorded = "response_type" in rows and rows["response_type"][i] == "not periodic"
-    return bool(rows["converged"][i] and rows["stable"][i]) or recorded
+def _attracting(converged, stable, response_type=None):
+    """:attr:`SweepResult.attracting` of these outcomes (arrays, or one speed's values)."""
+    periodic = np.logical_and(converged, stable)
+    return periodic if response_type is None else periodic | (np.asarray(response_type) == "not periodic")
 
 
 def _two_way(up: SweepResult, down: SweepResult, label: str) -> SweepResult:

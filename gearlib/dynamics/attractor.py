@@ -48,7 +48,7 @@ from .periodic import (LINE_SEARCH_HALVINGS, MULTIPLIER_BOUND_MARGIN, MULTIPLIER
 from .propagation import (SWITCH_REFINEMENTS, _contiguous_pair_laws, _one_blas_thread, _period_raw, _Propagators, _recording_of,
                           _WorkCapReached)
 from .response import NOT_PERIODIC, UNBOUNDED, DynamicResponse, _response
-from .system import GearSystem, _load_scale, _scale, _static_state
+from .system import GearSystem, _load_scaled, _scale, _static_state
 
 COMPLEX_MULTIPLIER_TOLERANCE = 1e-9
 """A Floquet multiplier whose imaginary part is at most this fraction of its modulus counts as real. [-]
@@ -617,15 +617,6 @@ def _checked_state(initial_state):
 AUGMENTED_TOLERANCE = 1e-9
 """How far from 1 the last (augmented) entry of a given state may be: the period map carries it with rounding
 (1 +- 1e-15 after thousands of periods); it is set to 1. [-]"""
-
-
-def _load_scaled(system: GearSystem):
-    """``(load_scale, solved)``: the power of two the load is divided by and the system solved (itself where 1)."""
-    load_scale = _load_scale(system)
-    if load_scale == 1.0:
-        return load_scale, system
-    return load_scale, dataclasses.replace(system, transmitted_load=system.transmitted_load / load_scale,
-                                           backlash=system.backlash / load_scale, mesh=system.mesh.scaled(1.0 / load_scale))
 
 
 def _finished(response: DynamicResponse, load_scale: float, system: GearSystem, speed_rpm: float) -> DynamicResponse:

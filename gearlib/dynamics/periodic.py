@@ -16,7 +16,7 @@ from .kernel import all_finite, periodicity_residual, shoot, spectral_radius_bou
 from .propagation import (SWITCH_REFINEMENTS, _keeps_schedule, _linear_solutions, _one_blas_thread, _period, _period_raw, _Propagators,
                           _recording_of, _WorkCapReached)
 from .response import DynamicResponse, _response
-from .system import GearSystem, _load_scale, _scale, _static_state
+from .system import GearSystem, _load_scaled, _scale, _static_state
 
 
 class ConvergenceWarning(UserWarning):
@@ -160,13 +160,9 @@ def _steady_state(system, speed_rpm, method, substeps, tolerance, max_iterations
             _warn_if_not_periodic(response, largest_multiplier, stacklevel=4)
             return response
 
-    load_scale = _load_scale(system)
-    solved = system
-    if load_scale != 1.0:
-        solved = dataclasses.replace(system, transmitted_load=system.transmitted_load / load_scale, backlash=system.backlash / load_scale,
-                                     mesh=system.mesh.scaled(1.0 / load_scale))
-        if start is not None:
-            start[:6] /= load_scale
+    load_scale, solved = _load_scaled(system)
+    if start is not None:
+        start[:6] /= load_scale
 
     dt = period / (n * m)
     props = _Propagators(solved, dt, budget=dynamics.MAX_SUBSTEP_EVALUATIONS)
@@ -428,11 +424,7 @@ def settled_states(system: GearSystem, speed_rpm: float, states, periods: int, *
     if not (math.isfinite(distance) and distance >= 0):
         raise ValueError(f"distance must be finite and >= 0; got {distance!r}")
     m = system.substeps(speed_rpm)
-    load_scale = _load_scale(system)
-    solved = system
-    if load_scale != 1.0:
-        solved = dataclasses.replace(system, transmitted_load=system.transmitted_load / load_scale, backlash=system.backlash / load_scale,
-                                     mesh=system.mesh.scaled(1.0 / load_scale))
+    load_scale, solved = _load_scaled(system)
     targets = [np.array(orbit, dtype=float)[:6] / load_scale for orbit in orbits]
     scale = _scale(solved, speed_rpm)
     props = _Propagators(solved, system.mesh_period(speed_rpm) / (system.mesh.intervals * m), budget=dynamics.MAX_SUBSTEP_EVALUATIONS)

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import dataclasses
 import functools
 import math
 from dataclasses import dataclass, field
@@ -737,3 +738,13 @@ def _load_scale(system: GearSystem) -> float:
     if not np.isfinite(system.backlash / scale):
         raise ValueError(f"backlash {system.backlash:.3g} m and transmitted_load {load:.3g} N are too far apart for double precision")
     return scale
+
+
+def _load_scaled(system: GearSystem):
+    """``(load_scale, solved)``: :func:`_load_scale`, and the system the solvers solve: its load and backlash divided
+    by it, its separations scaled with them (the system itself where the scale is 1)."""
+    load_scale = _load_scale(system)
+    if load_scale == 1.0:
+        return load_scale, system
+    return load_scale, dataclasses.replace(system, transmitted_load=system.transmitted_load / load_scale,
+                                           backlash=system.backlash / load_scale, mesh=system.mesh.scaled(1.0 / load_scale))
