@@ -733,7 +733,8 @@ def _stages(system, speeds, direction, progress, label, solver_options):
                 yield branches[name]
         if len(branches) == 2:
             yield _envelope(branches["up"], branches["down"], label)  # the two continuations; then the seeded search
-            runs = [[r for r in (by_index["up"][i], by_index["down"][i]) if r.attracting] for i in range(speeds.size)]
+            reversible = {name: _reversible(by_index[name], branches[name].continued, orders[name]) for name in ("up", "down")}
+            runs = [_covering(by_index["up"][i], by_index["down"][i], reversible["up"][i], reversible["down"][i]) for i in range(speeds.size)]
             try:
                 with warnings.catch_warnings(), _one_blas_thread():
                     warnings.simplefilter("ignore", ConvergenceWarning)
@@ -796,38 +797,67 @@ def _branch(system, speeds, order, linear, solver_options, label, bar, first=Non
                     if bar is not None:
                         bar.update()
                     continue
-                stepped, chain = True, None
                 try:
                     if linear[i] is not None and (not responses or not responses[-1].separated):
-                        response = linear[i]  # in contact here and at the speed before: one linear solve
+                        response, stepped = linear[i], True  # in contact here and at the speed before: one linear solve
+                        trail, step = [response], None
+                        if attractors and not response.periodic:  # (a linear solve is stable, but for an unforced mode)
+                            response, trail, stepped = _where_lost(system, response, responses[-1] if responses else None, solver_options)
                     elif not responses:
-                        response = _solved(system, rpm, None, linear_tried, solver_options)
-                    elif not _on_period_1(trail[-1]):  # on an attractor at the speed before: follow it
-                        response, followed, step = _attractor_followed(system, trail, rpm, step, solver_options)
-                        trail = followed or trail
-                        chain = followed[-1] if followed and followed[-1] is not response else None
+                        response, stepped = _solved(system, rpm, None, linear_tried, solver_options), True
+                        trail, step = [response], None
+                        if attractors and not response.periodic:
+                            response, trail, stepped = _where_lost(system, response, None, solver_options)
                     else:
-                        response, trail, step, jumped = _followed(system, trail, rpm, step, linear[i], linear_tried, solver_options)
-                        stepped = not jumped
-                    if attractors and not response.periodic and response.response_type == "period-1":  # no stable orbit: what the gears settle on
-                        before = trail[-1] if trail and trail[-1].speed_rpm != rpm else (responses[-1] if responses else None)
-                        response, chain = _entered(system, response, before, solver_options)
-                        stepped = False  # an attractor is not continued (a second run does not reuse it)
+                        response, trail, step, stepped = _stepped_on(system, trail, rpm, step, linear[i], linear_tried, solver_options,
+                                                                     attractors)
                 except ValueError as exc:
                     if not label or type(exc) is not ValueError:  # keep subclasses (CaseError) as they are
                         raise
                     raise ValueError(f"{label}: {exc}") from exc
                 continued.append(bool(responses) and stepped)
                 responses.append(response)
-                if chain is not None:
-                    trail = [chain]  # a recorded attractor is carried on from its last lattice speed, not from the grid's
-                elif not stepped or not trail or trail[-1] is not response:
-                    trail = [response]  # a new piece of branch starts here
                 if bar is not None:
                     bar.update()
     except KeyboardInterrupt:
         return responses, continued, False
     return responses, continued, True
+
+
+def _stepped_on(system, trail: list, rpm: float, step, linear, linear_tried, solver_options, attractors=True):
+    """One step of a run (or of a seeded branch) from ``trail[-1]`` to ``rpm``: ``(response, trail, step, continued)``.
+
+    From a stable period-1 orbit the branch is continued and jumps where it
+    ends (:func:`_followed`); from an attractor of several periods, or a
+    recorded one, that attractor is followed (:func:`_attractor_followed`).
+    With ``attractors``, where no period-1 orbit is stable at ``rpm`` the
+    loss of stability is located and the gears' attractor found there
+    (:func:`_where_lost`); without, the unstable orbit is kept (a quick
+    first picture).  ``trail`` returned ends with what the next step goes on
+    from: the response, or the recorded attractor at the last lattice speed
+    before ``rpm`` (:func:`_carried`).  ``continued`` is False where the
+    step jumped or settled on an attractor.
+    """
+    if _on_period_1(trail[-1]):
+        response, trail, step, jumped = _followed(system, trail, rpm, step, linear, linear_tried, solver_options, attractors)
+    else:  # on an attractor at the speed before (or, without attractors, an unstable orbit): follow it
+        response, trail, step, jumped = _attractor_followed(system, trail, rpm, step, solver_options)
+    if attractors and not response.periodic and response.response_type == "period-1":  # no stable orbit: what the gears settle on
+        lost = _loss_in(trail)  # where the continuation passed from a stable orbit to an unstable one
+        before, first = lost if lost else (next((r for r in reversed(trail) if r.speed_rpm != rpm), None), response)
+        response, trail, _ = _where_lost(system, response, before, solver_options, first)
+        return response, trail, None, False
+    carried = trail[-1] is not response and trail[-1].response_type == "not periodic"
+    if not carried and (jumped or trail[-1] is not response):
+        trail = [response]  # a new piece of branch starts here
+    return response, trail, step, not jumped
+
+
+def _where_lost(system, unstable, before, solver_options, first=None):
+    """:func:`_entered` for a run: ``(attractor, trail, continued)``, the trail to go on from (the recorded attractor at its
+    last lattice speed, or the attractor), and False (an attractor is not continued: a second run does not reuse it)."""
+    response, chain = _entered(system, unstable, before, solver_options, first)
+    return response, [chain if chain is not None else response], False
 
 
 @dataclass(frozen=True)
@@ -1023,22 +1053,12 @@ def _is_known(system, response, known: list) -> bool:
 def _next_on_branch(system, trail: list, rpm: float, step, solver_options):
     """A seeded branch followed from ``trail[-1]`` to ``rpm``: ``(response, trail, step)``, the response None where it ends.
 
-    A period-1 or period-k orbit is continued (:func:`_continued`; a fold
-    ends the branch: a seeded branch does not jump, since where it would
-    land depends on the grid); after a recorded attractor, the period-1
-    orbit from its state; where the period-1 orbit reached is not stable,
-    the attractor there (:func:`_attractor`).
+    A step of a run (:func:`_stepped_on`): continued, jumping where its
+    branch ends (located, so that the grid does not move the jump), an
+    attractor followed or carried, a loss of stability located.  The
+    response is None where the gears settle on nothing bounded.
     """
-    last = trail[-1]
-    if not last.periodic:  # a recorded attractor: the period-1 orbit from its state, or the attractor again
-        response = _settled_on(system, last, rpm, solver_options)
-        return (response if response.attracting else None), [response], None
-    response, trail, step = _continued(system, trail, rpm, step, solver_options)  # a period-1 or period-k orbit
-    if response is None:
-        return None, trail, None  # a fold ends the branch
-    if not response.periodic:
-        response = _attractor(system, response, last, solver_options)
-        trail, step = [response], None
+    response, trail, step, _ = _stepped_on(system, trail, rpm, step, None, False, solver_options)
     return (response if response.attracting else None), trail, step
 
 
@@ -1053,8 +1073,45 @@ CONTINUATION_TARGET = 0.05
 ``sqrt(CONTINUATION_TARGET / miss)``, within 1/2 and 2. [-]"""
 MIN_CONTINUATION_STEP = 1e-3
 """Smallest continuation step, as a fraction of the speed: where a step this short still fails,
-the branch ends there (a fold of the response curve, located to this fraction), and the sweep
-jumps. [-]"""
+the branch ends there (a fold of the response curve), and the sweep jumps; a loss of stability is
+bracketed as closely.  The end is then placed on the lattice :data:`LANDING_LATTICE`
+(:func:`_lattice_edge`). [-]"""
+JOIN_STEP = 1e-3
+"""A period-k branch is taken to join an orbit of a shorter period (leaving its band) where a continuation
+step no longer than this fraction of the speed reaches it; a longer step that lands on one is retried
+shorter, since it can reach another branch's orbit (on nasa-baseline at mesh damping 0.025, a period-2
+branch continued in one step from 1585 to 1430 rpm landed on the run up's orbit of 2.6, not on the
+period-1 orbit of 3.3 that it joins at 1516 rpm). [-]"""
+LANDING_OFFSET = 2e-3
+"""How far beyond a located fold, as a fraction of the speed, the gears' landing is sought: far enough
+that the branch's own ghost does not hold them. [-]"""
+LANDING_LATTICE = 1.0001
+"""The lattice ``LANDING_LATTICE**k`` rpm on which a branch's end (a fold) and a loss of stability are
+placed (:func:`_lattice_edge`), and beyond which a landing is sought (:func:`_beyond`).  Where several
+attractors coexist, which one the gears land on after a fold can change with the start's last digits:
+on nasa-baseline at mesh damping 0.02, landings 0.05 % and 0.1 % beyond one fold reached different
+orbits, and a fold located to 0.1 % by halving steps (as at first) moved the landing with the grid's
+speeds.  On the lattice, the fold's last orbit and the landing's speed are the same whatever steps
+reached them: about 4 more solves a fold. [-]"""
+
+
+def _rounded(system, orbit):
+    """``orbit`` with its state rounded to :data:`gearlib.dynamics.attractor.STEP_OFF_QUANTUM` of the state's scales:
+    the start of a landing, which after a chaotic transient can hang on the last digits of a solved orbit."""
+    from .dynamics.attractor import STEP_OFF_QUANTUM
+
+    quantum = STEP_OFF_QUANTUM * _scale(system, orbit.speed_rpm)
+    state = orbit.initial_state.copy()
+    state[:6] = np.round(state[:6] / quantum) * quantum
+    return dataclasses.replace(orbit, initial_state=state)
+
+
+def _beyond(speed: float, rpm: float, offset: float = LANDING_OFFSET) -> float:
+    """The first speed of the lattice :data:`LANDING_LATTICE` at least ``offset`` (a fraction) beyond ``speed``,
+    towards ``rpm``. [rpm]"""
+    target = speed * (1.0 + math.copysign(offset, rpm - speed))
+    k = math.log(target) / math.log(LANDING_LATTICE)
+    return LANDING_LATTICE ** (math.ceil(k) if rpm > speed else math.floor(k))
 MAX_CONTINUATION_STEPS = 400
 """Most steps one continuation between two reported speeds may take (a bound on the work). [-]"""
 
@@ -1112,7 +1169,8 @@ def _continued(system, trail: list, rpm: float, step, solver_options):
     ``step`` is the step size to try first [rpm], None for the whole way.
     A stable period-k orbit (``trail[-1]``) is continued on its k-fold
     period map the same way; where that lands on a stable orbit of a
-    shorter period, the branch has left its band and that orbit is returned.
+    shorter period, the branch has left its band, and that orbit is
+    followed on from there to ``rpm`` (every response returned is at ``rpm``).
     """
     last = trail[-1]
     total = rpm - last.speed_rpm
@@ -1132,28 +1190,101 @@ def _continued(system, trail: list, rpm: float, step, solver_options):
         if remaining - size < 0.25 * size:  # no sliver of a step at the end
             size = remaining
         speed = rpm if size == remaining else here + direction * size
-        start = _secant(trail, speed)
-        if multiple == 1:
-            response = steady_state(system, speed, initial_state=start, **solver_options)
-        else:
-            response = periodic_orbit(system, speed, period_multiple=multiple, initial_state=start, **orbit_options)
-            if response.periodic and response.period_multiple != multiple:
-                return response, [response], None  # the period-k branch has joined a stable orbit of a shorter period: out of its band
-        allowed = _allowed_miss(system, trail[-1])
-        target = CONTINUATION_TARGET * allowed / CONTINUATION_DISTANCE  # a tenth of the allowed miss
-        miss = _state_distance(system, response.initial_state, start, speed) if response.converged else math.inf
-        if miss <= allowed and not (response.stable or (multiple == 1 and _loses_stability_without_turning(system, response))):
-            miss = math.inf  # unstable by a multiplier through +1: past a fold, on the branch between (not followed)
-        if miss <= allowed:  # on the branch (one that loses its stability without turning is followed on)
-            trail = [trail[-1], response]
+        response, miss, joined = _continuation_step(system, trail, speed, multiple, solver_options)
+        if joined:  # a stable orbit of a shorter period
+            if miss < math.inf and size <= JOIN_STEP * here:  # the period-k branch has left its band, joining that orbit
+                if speed == rpm:
+                    return response, [response], None
+                return _continued(system, [response], rpm, None, solver_options)  # followed on from where it was joined
+            miss = math.inf  # where it joins is located by shorter steps: a long one can reach another orbit
+        if miss < math.inf:  # on the branch (one that loses its stability without turning is followed on)
+            trail = _extended(trail, response)
+            target = CONTINUATION_TARGET * _allowed_miss(system, trail[-2]) / CONTINUATION_DISTANCE  # a tenth of the allowed miss
             size *= min(2.0, max(0.5, math.sqrt(target / max(miss, 1e-12))))
             if speed == rpm:
                 return response, trail, size
             continue
         size *= 0.5
-        if size < MIN_CONTINUATION_STEP * here:
-            return None, trail, None
+        if size < MIN_CONTINUATION_STEP * here:  # the branch ends (a fold): its last orbit on the lattice
+            def on_branch(previous, at):
+                found, found_miss, found_joined = _continuation_step(system, [previous], at, multiple, solver_options)
+                return found_miss < math.inf and not found_joined, found
+            good, _ = _lattice_edge(trail[-1], speed, on_branch)
+            return None, ([good] if good is not None else trail), None
     return None, trail, None
+
+
+def _continuation_step(system, trail: list, speed: float, multiple: int, solver_options):
+    """One step of :func:`_continued` from ``trail[-1]`` to ``speed``: ``(response, miss, joined)``.
+
+    Newton on the secant prediction (on the ``multiple``-fold period map);
+    ``miss`` is the distance from the prediction to the orbit found, inf
+    where the step is not on the branch (not converged, beyond
+    :func:`_allowed_miss`, or unstable by a multiplier through +1: past a
+    fold); ``joined`` where a period-k solve found a stable orbit of a
+    shorter period (``miss`` then only says how far it is).
+    """
+    start = _secant(trail, speed)
+    if multiple == 1:
+        response = steady_state(system, speed, initial_state=start, **solver_options)
+    else:
+        from .dynamics.attractor import periodic_orbit
+
+        orbit_options = {name: solver_options[name] for name in ("substeps", "tolerance") if name in solver_options}
+        response = periodic_orbit(system, speed, period_multiple=multiple, initial_state=start, **orbit_options)
+    miss = _state_distance(system, response.initial_state, start, speed) if response.converged else math.inf
+    if miss > _allowed_miss(system, trail[-1]):
+        miss = math.inf
+    joined = multiple > 1 and response.periodic and response.period_multiple != multiple
+    if not joined and miss < math.inf and not (response.stable or (multiple == 1 and _loses_stability_without_turning(system, response))):
+        miss = math.inf  # unstable by a multiplier through +1: past a fold, on the branch between (not followed)
+    return response, miss, joined
+
+
+def _lattice_edge(good, bad_speed: float, probe):
+    """Where a property ends between ``good`` (a response where it holds) and ``bad_speed`` (where it does
+    not), on the lattice :data:`LANDING_LATTICE`: ``(last response where it holds, first where it does not)``.
+
+    ``probe(previous, speed)`` gives ``(holds, response)`` at ``speed`` from the response ``previous``.  The
+    lattice speed at or behind ``good`` is probed first (None, None where the property does not hold there),
+    then the lattice speeds up to ``bad_speed`` are bisected (one probe each halving).  So the edge found does
+    not depend on the steps that bracketed it, only on the branch.  The second entry is None where the
+    first lattice speed past the edge was not probed (it lies at or beyond ``bad_speed``).
+    """
+    log_ratio = math.log(LANDING_LATTICE)
+    here, forward = good.speed_rpm, bad_speed > good.speed_rpm
+    k_here, k_bad = math.log(here) / log_ratio, math.log(bad_speed) / log_ratio
+    good_k = math.floor(k_here) if forward else math.ceil(k_here)
+    bad_k = math.ceil(k_bad) if forward else math.floor(k_bad)
+    holds, anchor = probe(good, LANDING_LATTICE ** good_k)
+    if not holds:
+        return None, None
+    good, bad = anchor, None
+    for _ in range(64):  # bisection over lattice indices: a bounded loop
+        if abs(bad_k - good_k) <= 1:
+            break
+        middle = (good_k + bad_k) // 2
+        holds, found = probe(good, LANDING_LATTICE ** middle)
+        if holds:
+            good_k, good = middle, found
+        else:
+            bad_k, bad = middle, found
+    return good, (bad if bad is not None and abs(bad.speed_rpm - LANDING_LATTICE ** bad_k) <= 1e-9 * bad.speed_rpm else None)
+
+
+def _extended(trail: list, response) -> list:
+    """The continuation's trail after an accepted step to ``response``: the last two orbits, and, while the
+    branch is unstable, where it lost its stability (:func:`_loss_in`), for the caller to locate."""
+    lost = _loss_in(trail) if not response.stable and not trail[-1].stable else []
+    return [*lost, *([trail[-1]] if not lost or trail[-1] is not lost[-1] else []), response]
+
+
+def _loss_in(trail: list) -> list:
+    """``[last stable orbit, first unstable one]`` where the continuation's ``trail`` holds where its branch lost its
+    stability without turning (:func:`_extended`), else ``[]``."""
+    if len(trail) >= 2 and _on_period_1(trail[0]) and trail[1].converged and not trail[1].stable:
+        return trail[:2]
+    return []
 
 
 SEED_SPACING = 1.2
@@ -1235,20 +1366,50 @@ def _state_distance(system, a: np.ndarray, b: np.ndarray, rpm: float) -> float:
     return float(np.max(np.abs(a[:6] - b[:6]) / _scale(system, rpm)))
 
 
+def _reversible(responses: list, continued, order) -> np.ndarray:
+    """Where a run (``responses`` by speed index, solved in ``order``) reached a speed by continuing stable period-1
+    orbits all the way from its first speed: one smooth piece of branch, which a run the other way follows too.
+    (Past a jump it need not: the branch landed on goes on beyond the landing, where the run never was; and through
+    an attractor's band a period-k branch that a run up joins from below can end in a period doubling run down.)"""
+    reversible = np.zeros(len(responses), dtype=bool)
+    reversible[order[0]] = True  # nothing before the first speed
+    for previous, i in zip(order[:-1], order[1:]):
+        reversible[i] = (reversible[previous] and bool(continued[i]) and _on_period_1(responses[i])
+                         and _on_period_1(responses[previous]))
+    return reversible
+
+
+def _covering(up, down, up_continued: bool, down_continued: bool) -> dict:
+    """The runs' attracting responses at one speed that go on over the speeds above it and below it: ``{+1: [...], -1: [...]}``.
+
+    A run goes on from a speed in its own direction; and towards the speeds it came from where it reached
+    this one by continuing period-1 orbits from its first speed (:func:`_reversible`: one smooth piece of
+    branch).  A seeded branch that joins one of these, followed the same way, is followed on by it.
+    """
+    covering = {+1: [], -1: []}
+    for response, direction, continued in ((up, +1, up_continued), (down, -1, down_continued)):
+        if response.attracting:
+            covering[direction].append(response)
+            if continued:
+                covering[-direction].append(response)
+    return covering
+
+
 def _seeded_branches(system, speeds, runs: list, solver_options) -> list:
     """Branches that the two continuations of a sweep do not reach, found from seeded starts.
 
-    ``runs[i]`` lists the attracting responses of the two runs (up and
-    down) at ``speeds[i]``.  At each
+    ``runs[i]`` holds the attracting responses of the two runs (up and
+    down) at ``speeds[i]`` that go on above and below it (:func:`_covering`).  At each
     seed speed (:func:`seed_speeds`) each of :func:`seed_states` is advanced
     :data:`SEED_SCREEN_PERIODS` periods; one that is not then settling onto
     the orbit reached from the static state there, or onto one found from
     another seed, is solved (Newton on the period map), and each distinct
     stable orbit is followed both ways over the sweep's speeds
-    (:func:`_next_on_branch`: continuation, or the attractor where no
-    period-1 orbit is stable) until its branch ends (a fold) or joins a
-    branch already known (:func:`_is_known`): a run's, or a seeded one that
-    goes on from there (one that was cut short there is taken over).
+    (:func:`_next_on_branch`: as a run goes, through its folds and
+    attractors) until it joins a branch already known (:func:`_is_known`):
+    a run's that goes on the same way from there, or a seeded one that goes
+    on from there (one that was cut short there is taken over), or the
+    gears settle on nothing bounded.
     Returns one ``{index: response}`` per new branch.
     """
     ascending = np.argsort(speeds, kind="stable")
@@ -1265,14 +1426,14 @@ def _seeded_branches(system, speeds, runs: list, solver_options) -> list:
             branch = {}
             above = ascending[speeds[ascending] >= rpm]
             below = ascending[speeds[ascending] < rpm][::-1]
-            for indices in (above, below):
+            for indices, direction in ((above, +1), (below, -1)):
                 trail, step = [found], None
                 for position, j in enumerate(indices):
                     j = int(j)
                     response, trail, step = _next_on_branch(system, trail, float(speeds[j]), step, solver_options)
                     if response is None:
                         break  # the branch ends (a fold)
-                    if _is_known(system, response, runs[j]):
+                    if _is_known(system, response, runs[j][direction]):
                         break  # it joins a run's branch, which follows it from here on
                     joined = [other for other in branches if j in other and _is_known(system, response, [other[j]])]
                     if joined:  # it joins a seeded branch: that one follows it on, unless it was cut short here
@@ -1304,26 +1465,47 @@ def _attractor(system, orbit, before, solver_options, start=None):
 
 
 def _attractor_followed(system, trail: list, rpm: float, step, solver_options):
-    """The branch at ``rpm`` where the gears were on the attractor ``trail[-1]`` at the speed before: ``(response, trail, step)``.
+    """The branch at ``rpm`` where the gears were on the attractor ``trail[-1]`` before: ``(response, trail, step, jumped)``.
 
     A period-k orbit is continued on its k-fold period map (:func:`_continued`,
     by :func:`gearlib.dynamics.attractor.periodic_orbit` in steps of its own
     size), the branch's trail and step size kept; that solve lands on a stable
-    period-1 orbit where the branch leaves the band (a period-1 orbit is a
-    fixed point of the k-fold map too).  Where it finds no stable orbit, the
-    period-1 orbit from its state (:func:`_attractor` where that is unstable,
-    by the caller).  A recorded attractor is carried on through the speed lattice (:func:`_carried`); the trail returned
-    then ends with the attractor at the last lattice speed before ``rpm``, from which the next speed goes on.
+    orbit of a shorter period where the branch leaves the band (a period-1
+    orbit is a fixed point of the k-fold map too), which is followed on.
+    Where the period-k branch ends (a fold, or its own period doubling,
+    located to :data:`MIN_CONTINUATION_STEP` of the speed) the gears move on
+    from there: what they settle on just beyond it (:func:`_settled_on`) is
+    followed on to ``rpm``, as a run follows a landing after a fold
+    (:func:`_followed`), so that the speeds asked for do not move the jump.
+    A recorded attractor is carried on through the speed lattice
+    (:func:`_carried`); the trail returned then ends with the attractor at
+    the last lattice speed before ``rpm``, from which the next speed goes on.
     """
-    last = trail[-1]
-    if last.periodic and last.period_multiple > 1:
+    jumped = False
+    for _ in range(MAX_JUMPS):
+        last = trail[-1]
+        if last.response_type == "not periodic":
+            response, chain = _carried(system, last, rpm, solver_options)
+            return response, [chain], None, jumped
+        if _on_period_1(last):  # landed on a stable period-1 orbit: a run's continuation from there
+            response, trail, step, again = _followed(system, trail, rpm, step, None, False, solver_options)
+            return response, trail, step, jumped or again
+        if not (last.periodic and last.period_multiple > 1):
+            break
         followed, trail, step = _continued(system, trail, rpm, step, solver_options)
-        if followed is not None and followed.periodic:
-            return followed, trail, step
-    if last.response_type == "not periodic":
-        response, chain = _carried(system, last, rpm, solver_options)
-        return response, [chain], None
-    return steady_state(system, rpm, initial_state=last.initial_state, **solver_options), None, None
+        if followed is not None:
+            return followed, trail, step, jumped
+        jumped = True  # the period-k branch ends at trail[-1]
+        last = trail[-1]
+        beyond = _beyond(last.speed_rpm, rpm)
+        if (beyond - rpm) * (rpm - last.speed_rpm) >= 0.0:  # it ends within the last sliver before rpm
+            break
+        landing = _settled_on(system, _rounded(system, last), beyond, solver_options)
+        if not landing.attracting:
+            break
+        trail, step = [landing], None
+    response = _settled_on(system, trail[-1], rpm, solver_options)
+    return response, [_chain_of(response) or response], None, True
 
 
 CARRY_SPACING = 1.01
@@ -1357,21 +1539,22 @@ def _settled_on(system, before, rpm: float, solver_options):
     return response if response.periodic else _attractor(system, response, before, solver_options)
 
 
-def _entered(system, unstable, before, solver_options):
+def _entered(system, unstable, before, solver_options, first=None):
     """Where the run loses its stable period-1 orbit: the attractor at ``unstable``'s speed, ``(response, chain)``.
 
     Where ``before`` is the stable period-1 orbit at the speed before and ``unstable`` a converged unstable
     one, the speed of the loss of stability is located between them (to :data:`MIN_CONTINUATION_STEP` of
-    the speed, by halving), the attractor is found there, from the unstable orbit, and carried on to
-    ``unstable``'s speed (continued on its k-fold map, or through the lattice where it is not periodic),
-    so that where the run enters the attractor does not depend on the grid.  ``chain`` is the motion a
-    recorded attractor is carried on from (None otherwise).
+    the speed, by halving; between ``before`` and ``first``, the first unstable orbit of a continuation
+    that went on past the loss, where given), the attractor is found there, from the unstable orbit, and
+    followed on to ``unstable``'s speed (:func:`_attractor_followed`), so that where the run enters the
+    attractor does not depend on the grid.  ``chain`` is the motion a recorded attractor is carried on
+    from (None otherwise).
     """
     rpm = unstable.speed_rpm
     if before is None or not _on_period_1(before) or not unstable.converged:
         response = _attractor(system, unstable, before, solver_options)
         return response, _chain_of(response)
-    stable, lost = before, unstable
+    stable, lost = before, first if first is not None else unstable
     for _ in range(40):  # halving: a bounded loop
         if abs(lost.speed_rpm - stable.speed_rpm) <= MIN_CONTINUATION_STEP * lost.speed_rpm:
             break
@@ -1385,15 +1568,27 @@ def _entered(system, unstable, before, solver_options):
             stable = found
         else:
             lost = found
+    def stays_stable(previous, at):
+        found = steady_state(system, at, initial_state=previous.initial_state, **solver_options)
+        on = found.converged and _state_distance(system, found.initial_state, previous.initial_state, at) <= _allowed_miss(system, previous)
+        return on and found.stable, (found if on else None)
+
+    edge, past = _lattice_edge(stable, lost.speed_rpm, stays_stable)  # the loss placed on the lattice (LANDING_LATTICE)
+    if edge is not None and past is not None and past.converged and not past.stable:
+        stable, lost = edge, past
+    at = _beyond(lost.speed_rpm, rpm, 0.0)  # else the attractor is sought at the lattice speed past it
+    if past is None and (at - lost.speed_rpm) * (rpm - at) > 0.0:
+        moved = steady_state(system, at, initial_state=lost.initial_state, **solver_options)
+        if moved.converged and not moved.stable and _state_distance(system, moved.initial_state, lost.initial_state, at) <= _allowed_miss(system, lost):
+            lost = moved
     attractor = _attractor(system, lost, stable, solver_options)
     if lost.speed_rpm == rpm:
         return attractor, _chain_of(attractor)
-    if attractor.response_type == "not periodic":
-        return _carried(system, attractor, rpm, solver_options)
-    if attractor.periodic:
-        followed, _, _ = _continued(system, [attractor], rpm, None, solver_options)
-        if followed is not None and followed.periodic:
-            return followed, None
+    if attractor.attracting:  # followed on to rpm as a run follows an attractor
+        response, trail, _, _ = _attractor_followed(system, [attractor], rpm, None, solver_options)
+        if response.periodic or response.response_type != "period-1":
+            carried = trail[-1] is not response and trail[-1].response_type == "not periodic"
+            return response, (trail[-1] if carried else _chain_of(response))
     response = _attractor(system, unstable, before, solver_options)
     return response, _chain_of(response)
 
@@ -1412,13 +1607,15 @@ MAX_JUMPS = 8
 """Most jumps a branch may make between two reported speeds (a bound on the work). [-]"""
 
 
-def _followed(system, trail: list, rpm: float, step, linear, linear_tried, solver_options):
+def _followed(system, trail: list, rpm: float, step, linear, linear_tried, solver_options, attractors=True):
     """What the gears do at ``rpm``, followed from ``trail[-1]``: ``(response, trail, step, jumped)``.
 
     The branch is continued (:func:`_continued`); where it ends (a fold)
     the gears jump there, just beyond the fold, not at the next reported
     speed: the landing (:func:`_jumped`) is continued on to ``rpm``, so that
-    the speeds asked for do not move the jump.  ``linear`` and
+    the speeds asked for do not move the jump; with ``attractors``, where
+    no period-1 orbit is stable there, the attractor the gears land on is
+    followed on (:func:`_attractor_followed`).  ``linear`` and
     ``linear_tried`` as :func:`_branch`'s, at ``rpm``.
     """
     jumped = False
@@ -1428,10 +1625,15 @@ def _followed(system, trail: list, rpm: float, step, linear, linear_tried, solve
             return response, trail, step, jumped
         jumped = True
         last = trail[-1]
-        beyond = last.speed_rpm + math.copysign(2.0 * MIN_CONTINUATION_STEP * last.speed_rpm, rpm - last.speed_rpm)
+        beyond = _beyond(last.speed_rpm, rpm)
         if (beyond - rpm) * (rpm - last.speed_rpm) >= 0.0:  # the fold lies within the last sliver before rpm
             break
-        landing = _jumped(system, last, beyond, None, False, solver_options)
+        landing = _jumped(system, _rounded(system, last), beyond, None, False, solver_options)
+        if not landing.periodic and attractors:  # no stable period-1 orbit just beyond the fold: the attractor there
+            landing = _attractor(system, landing, last, solver_options)
+            if landing.attracting and not _on_period_1(landing):
+                response, trail, step, _ = _attractor_followed(system, [landing], rpm, None, solver_options)
+                return response, trail, step, True
         if not landing.periodic:  # no stable motion just beyond the fold: what is found at rpm itself
             break
         trail, step = [landing], None

@@ -432,15 +432,17 @@ def test_sweep_stages_give_the_upward_branch_first_then_the_same_two_way_sweep(s
 FINE_GRID = np.linspace(500, 16000, 401)  # 38.75 rpm apart; the coarse grids below are subsets of it
 
 
-@pytest.mark.parametrize("damping_ratio", [0.04, 0.05, 0.10, 0.20])
+@pytest.mark.parametrize("damping_ratio", [0.02, 0.025, 0.03, 0.04, 0.05, 0.10, 0.20])
 def test_the_envelope_does_not_depend_on_the_grid_or_the_range(system, damping_ratio):
     """Issue 24, finding 1: on nasa-baseline at a mesh damping ratio of 0.05 the 125-speed chapter-5 grid
     reported 1.33 at 2125 rpm where a 100 rpm grid found a stable solution of about 7.0 (the continuation's
     step was the grid).  Now a coarse grid's (51 and 101 speeds) and a sub-range's envelopes equal the
     fine grid's (401 speeds) at every speed they share, to the solver's tolerance, for mesh damping ratios
-    0.04-0.20.  (At 0.02 and 0.03 the model holds several coexisting period-k and non-periodic attractors
-    below 4000 rpm; which of them the runs reach still depends on the grid at 1-3 of the 401 speeds: see
-    the README.)"""
+    0.02-0.20.  At 0.02-0.03 the model holds several coexisting period-k and non-periodic attractors below
+    4000 rpm, reached through chains of folds and period doublings: this holds because every fold, join
+    and loss of stability is located (study.MIN_CONTINUATION_STEP, JOIN_STEP), landings and entries are
+    sought at lattice speeds (study.LANDING_LATTICE, CARRY_SPACING), and the start off an unstable orbit
+    is rounded (dynamics.attractor.STEP_OFF_QUANTUM), so that no result depends on the path to it."""
     damped = dataclasses.replace(system, mesh_damping_ratio=damping_ratio)
     fine = speed_sweep(damped, FINE_GRID)
     for speeds in (FINE_GRID[::8], FINE_GRID[::4], FINE_GRID[(FINE_GRID >= 1000) & (FINE_GRID <= 4600)],
@@ -454,3 +456,46 @@ def test_the_envelope_does_not_depend_on_the_grid_or_the_range(system, damping_r
         bad = difference > tolerance * fine.dynamic_factor[shared]
         assert not bad.any(), (f"{speeds.size} speeds, {speeds[0]:.0f}-{speeds[-1]:.0f} rpm: at {speeds[bad]} rpm "
                                f"{other.dynamic_factor[bad]} against the fine grid's {fine.dynamic_factor[shared][bad]}")
+
+
+def test_every_branch_reports_the_speeds_asked_for(system):
+    """A period-k branch continued towards a reported speed that joined a stable orbit of a shorter period on the way
+    returned that orbit, at the speed where it joined, as the response at the reported speed (on nasa-baseline at mesh
+    damping 0.03 over 1000-4600 rpm, a seeded branch reported an orbit of 7745 rpm, dynamic factor 62.9, at 4569 rpm,
+    and the envelope took it).  Every response of every branch is now at its own row's speed."""
+    damped = dataclasses.replace(system, mesh_damping_ratio=0.03)
+    speeds = FINE_GRID[(FINE_GRID >= 1000) & (FINE_GRID <= 4600)]
+    sweep = speed_sweep(damped, speeds)
+    np.testing.assert_array_equal(sweep.speed_rpm, speeds)
+    np.testing.assert_array_equal(sweep.up.speed_rpm, speeds)
+    np.testing.assert_array_equal(sweep.down.speed_rpm, speeds)
+    assert sweep.others
+    for other in sweep.others:
+        assert np.isin(other.speed_rpm, speeds).all(), other.speed_rpm[~np.isin(other.speed_rpm, speeds)]
+    assert sweep.dynamic_factor.max() < 20.0
+
+
+@given(good=st.floats(1000.0, 1234.0), bad=st.floats(1234.6, 1300.0))
+@settings(max_examples=50, deadline=None)
+def test_a_branch_end_placed_on_the_lattice_does_not_depend_on_its_bracket(good, bad):
+    """study._lattice_edge places where a property ends (a fold, a loss of stability) on the lattice
+    LANDING_LATTICE**k rpm: whatever bracket the continuation found it in, the same lattice speed (the last where
+    it holds), in about log2 of the lattice speeds between probes."""
+    from types import SimpleNamespace
+
+    from gearlib.study import LANDING_LATTICE, _lattice_edge
+
+    edge = 1234.5678
+    probes = []
+
+    def probe(previous, speed):
+        probes.append(speed)
+        return speed < edge, SimpleNamespace(speed_rpm=speed)
+
+    last, first = _lattice_edge(SimpleNamespace(speed_rpm=good), bad, probe)
+    expected = LANDING_LATTICE ** np.floor(np.log(edge) / np.log(LANDING_LATTICE))
+    assert last.speed_rpm == pytest.approx(expected, rel=1e-12)
+    assert first is None or first.speed_rpm == pytest.approx(expected * LANDING_LATTICE, rel=1e-12)
+    assert len(probes) <= 2 + np.log2(np.log(bad / good) / np.log(LANDING_LATTICE) + 1)
+    backwards, _ = _lattice_edge(SimpleNamespace(speed_rpm=bad * 1.1), good, lambda previous, speed: (speed > edge, SimpleNamespace(speed_rpm=speed)))
+    assert backwards.speed_rpm == pytest.approx(expected * LANDING_LATTICE, rel=1e-12)

@@ -89,6 +89,14 @@ rounding errors to grow. [-]"""
 ON_ORBIT_RESIDUAL = 1e-6
 """Residual from the unstable orbit's state below which a start counts as on the orbit. [-]"""
 
+STEP_OFF_QUANTUM = 1e-7
+"""The start moved off an unstable orbit (:data:`CRITICAL_PERTURBATION`) is rounded to this fraction of the
+state's convergence scales.  The orbit is solved to about 1e-9 of them, and its last digits depend on where
+Newton started (a sweep's path to it); after a chaotic transient, which of several coexisting attractors the
+iteration reaches can hang on those digits (on nasa-baseline at mesh damping 0.03, beyond the period-4 fold
+near 2498 rpm, two such starts reached a period-1 orbit of dynamic factor 9.1 and a chaotic motion of 5.9).
+Rounded, the same orbit gives the same start, bit for bit, and the same attractor. [-]"""
+
 
 def bifurcation_type(multiplier: complex) -> str:
     """The bifurcation a periodic orbit undergoes when its critical Floquet multiplier leaves the unit circle.
@@ -484,6 +492,8 @@ def attractor_response(system: GearSystem, speed_rpm: float, *, initial_state=No
                     if direction[X] != 0.0:
                         z = orbit_state.copy()
                         z[:6] += CRITICAL_PERTURBATION * solved.static_deflection() * direction / abs(direction[X])
+                        quantum = STEP_OFF_QUANTUM * scale[:6]
+                        z[:6] = np.round(z[:6] / quantum) * quantum
             found, z = _settle(solved, props, m, z, scale, tolerance, max_period_multiple)
             if found is not None:
                 z0, iterations, residual, _, multiplier, own, raw = found
