@@ -696,7 +696,13 @@ def _stages(system, speeds, direction, progress, label, solver_options):
     """The generator of :func:`sweep_stages` (its arguments checked)."""
     # The speeds whose teeth stay in contact: one batched linear solve for all of them, shared by both branches.
     batched = solver_options.get("method", "shooting") == "shooting" and "initial_state" not in solver_options
-    linear = linear_steady_states(system, speeds, substeps=solver_options.get("substeps")) if batched else [None] * speeds.size
+    lattice, lattice_linear = None, None  # the seeded search's speeds (seed_speeds), solved in the same batch
+    if batched and direction == "both":
+        lattice = seed_speeds(system, float(speeds.min()), float(speeds.max()))
+    linear = linear_steady_states(system, speeds if lattice is None else np.concatenate([speeds, lattice]),
+                                  substeps=solver_options.get("substeps")) if batched else [None] * speeds.size
+    if lattice is not None:
+        linear, lattice_linear = linear[:speeds.size], linear[speeds.size:]
     ascending = np.argsort(speeds, kind="stable")
     orders = {"up": ascending, "down": ascending[::-1]}
     bar = None
@@ -738,7 +744,7 @@ def _stages(system, speeds, direction, progress, label, solver_options):
             try:
                 with warnings.catch_warnings(), _one_blas_thread():
                     warnings.simplefilter("ignore", ConvergenceWarning)
-                    seeded = _seeded_branches(system, speeds, runs, solver_options)
+                    seeded = _seeded_branches(system, speeds, runs, solver_options, lattice_linear)
             except ValueError as exc:
                 if not label or type(exc) is not ValueError:
                     raise
@@ -1395,7 +1401,7 @@ def _covering(up, down, up_continued: bool, down_continued: bool) -> dict:
     return covering
 
 
-def _seeded_branches(system, speeds, runs: list, solver_options) -> list:
+def _seeded_branches(system, speeds, runs: list, solver_options, lattice_linear=None) -> list:
     """Branches that the two continuations of a sweep do not reach, found from seeded starts.
 
     ``runs[i]`` holds the attracting responses of the two runs (up and
@@ -1410,13 +1416,20 @@ def _seeded_branches(system, speeds, runs: list, solver_options) -> list:
     a run's that goes on the same way from there, or a seeded one that goes
     on from there (one that was cut short there is taken over), or the
     gears settle on nothing bounded.
-    Returns one ``{index: response}`` per new branch.
+    ``lattice_linear``: the batched linear solve at the seed speeds, where
+    the sweep has done it with its own.  Returns one ``{index: response}``
+    per new branch.
     """
     ascending = np.argsort(speeds, kind="stable")
     branches = []
     lattice = seed_speeds(system, float(speeds.min()), float(speeds.max()))
     batched = solver_options.get("method", "shooting") == "shooting"
-    linear = linear_steady_states(system, lattice, substeps=solver_options.get("substeps")) if batched else [None] * lattice.size
+    if lattice_linear is not None:  # solved with the sweep's own speeds
+        linear = lattice_linear
+    elif batched:
+        linear = linear_steady_states(system, lattice, substeps=solver_options.get("substeps"))
+    else:
+        linear = [None] * lattice.size
     for rpm, from_static in zip(lattice, linear):
         rpm = float(rpm)
         if from_static is None:
