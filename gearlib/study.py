@@ -1252,30 +1252,35 @@ def _lattice_edge(good, bad_speed: float, probe):
     not), on the lattice :data:`LANDING_LATTICE`: ``(last response where it holds, first where it does not)``.
 
     ``probe(previous, speed)`` gives ``(holds, response)`` at ``speed`` from the response ``previous``.  The
-    lattice speed at or behind ``good`` is probed first (None, None where the property does not hold there),
-    then the lattice speeds up to ``bad_speed`` are bisected (one probe each halving).  So the edge found does
-    not depend on the steps that bracketed it, only on the branch.  The second entry is None where the
-    first lattice speed past the edge was not probed (it lies at or beyond ``bad_speed``).
+    lattice speeds from ``good`` up to ``bad_speed`` are bisected (one probe each halving), and where none of
+    them holds, the lattice speed at or behind ``good`` is probed (None, None where it does not hold there
+    either).  So the edge found does not depend on the steps that bracketed it, only on the branch.  The
+    second entry is None where the first lattice speed past the edge was not probed (it lies at or beyond
+    ``bad_speed``).
     """
     log_ratio = math.log(LANDING_LATTICE)
     here, forward = good.speed_rpm, bad_speed > good.speed_rpm
     k_here, k_bad = math.log(here) / log_ratio, math.log(bad_speed) / log_ratio
-    good_k = math.floor(k_here) if forward else math.ceil(k_here)
+    good_k = math.floor(k_here) if forward else math.ceil(k_here)  # at or behind good: probed only where it is needed
     bad_k = math.ceil(k_bad) if forward else math.floor(k_bad)
-    holds, anchor = probe(good, LANDING_LATTICE ** good_k)
-    if not holds:
-        return None, None
-    good, bad = anchor, None
+    on_lattice, bad = False, None
     for _ in range(64):  # bisection over lattice indices: a bounded loop
         if abs(bad_k - good_k) <= 1:
             break
         middle = (good_k + bad_k) // 2
+        if middle == good_k:  # (floor division towards good_k's side)
+            middle += 1 if forward else -1
         holds, found = probe(good, LANDING_LATTICE ** middle)
         if holds:
-            good_k, good = middle, found
+            good_k, good, on_lattice = middle, found, True
         else:
             bad_k, bad = middle, found
-    return good, (bad if bad is not None and abs(bad.speed_rpm - LANDING_LATTICE ** bad_k) <= 1e-9 * bad.speed_rpm else None)
+    if not on_lattice:  # every lattice speed ahead of good failed: the one at or behind it
+        holds, anchor = probe(good, LANDING_LATTICE ** good_k)
+        if not holds:
+            return None, None
+        good = anchor
+    return good, bad
 
 
 def _extended(trail: list, response) -> list:
