@@ -847,7 +847,7 @@ def _stepped_on(system, trail: list, rpm: float, step, linear, linear_tried, sol
     if _on_period_1(trail[-1]):
         response, trail, step, jumped = _followed(system, trail, rpm, step, linear, linear_tried, solver_options, attractors)
     else:  # on an attractor at the speed before (or, without attractors, an unstable orbit): follow it
-        response, trail, step, jumped = _attractor_followed(system, trail, rpm, step, solver_options)
+        response, trail, step, jumped = _attractor_followed(system, trail, rpm, step, solver_options, attractors)
     if attractors and not response.periodic and response.response_type == "period-1":  # no stable orbit: what the gears settle on
         lost = _loss_in(trail)  # where the continuation passed from a stable orbit to an unstable one
         before, first = lost if lost else (next((r for r in reversed(trail) if r.speed_rpm != rpm), None), response)
@@ -1482,7 +1482,7 @@ def _attractor(system, orbit, before, solver_options, start=None):
     return attractor_response(system, orbit.speed_rpm, initial_state=start, orbit=orbit, **options)
 
 
-def _attractor_followed(system, trail: list, rpm: float, step, solver_options):
+def _attractor_followed(system, trail: list, rpm: float, step, solver_options, attractors=True):
     """The branch at ``rpm`` where the gears were on the attractor ``trail[-1]`` before: ``(response, trail, step, jumped)``.
 
     A period-k orbit is continued on its k-fold period map (:func:`_continued`,
@@ -1498,6 +1498,8 @@ def _attractor_followed(system, trail: list, rpm: float, step, solver_options):
     A recorded attractor is carried on through the speed lattice
     (:func:`_carried`); the trail returned then ends with the attractor at
     the last lattice speed before ``rpm``, from which the next speed goes on.
+    Without ``attractors`` (a quick first picture, from an unstable
+    period-1 orbit) the period-1 orbit at ``rpm`` is solved, stable or not.
     """
     jumped = False
     for _ in range(MAX_JUMPS):
@@ -1522,6 +1524,9 @@ def _attractor_followed(system, trail: list, rpm: float, step, solver_options):
         if not landing.attracting:
             break
         trail, step = [landing], None
+    if not attractors:  # a quick first picture: the period-1 orbit from the unstable one, no attractor searched
+        response = steady_state(system, rpm, initial_state=trail[-1].initial_state, **solver_options)
+        return response, [response], None, False
     response = _settled_on(system, trail[-1], rpm, solver_options)
     return response, [_chain_of(response) or response], None, True
 
