@@ -50,7 +50,7 @@ import numpy as np
 
 from . import units as u
 from .geometry import GearInputError, GearPair, SpurGear
-from .modification import MeasuredDeviation, ProfileModification, Relief, check_against_pair
+from .modification import MeasuredDeviation, ProfileModification, Relief, check_added_material, check_against_pair
 from .plausibility import PlausibilityWarning
 from .shafts import STEEL_DENSITY, STEEL_SHEAR_MODULUS, Shaft, gear_inertia
 
@@ -658,7 +658,9 @@ def parse_case(data: dict, source: str = "<case>") -> Case:
     sections = {s: _read_section(data, s, source, unit_system, given_units) for s in SECTIONS}
     pair = _build_pair(sections, source)
     stiffness_options = _stiffness_options(sections["stiffness"], pair, source)
-    modifications = {f"{which}_modification": _modification(sections[which].get("modification"), pair, which, source) for which in ("pinion", "gear")}
+    modifications = {f"{which}_modification": _modification(sections[which].get("modification"), pair, which, source,
+                                                            data[which].get("modification"), unit_system) for which in ("pinion", "gear")}
+    _check_added_material(pair, modifications, source)
     transmitted_load = _transmitted_load(sections["operation"], pair, source)
     sweep = _sweep(data.get("sweep"), sections["sweep"], unit_system, source)
     _check_gear_bodies(pair, source)
@@ -979,13 +981,18 @@ def _stiffness_options(values: dict, pair: GearPair, source: str) -> dict:
     return options
 
 
-def _modification(values: dict | None, pair: GearPair, which: str, source: str) -> ProfileModification | None:
-    """``[<which>.modification]`` as a :class:`ProfileModification` checked against the pair, or None without the table."""
+def _modification(values: dict | None, pair: GearPair, which: str, source: str, raw: dict | None = None,
+                  unit_system: str = "SI") -> ProfileModification | None:
+    """``[<which>.modification]`` as a :class:`ProfileModification` checked against the pair, or None without the table.
+
+    ``raw`` is the table as the file wrote it: where a depth the modifications may not have is given in bare
+    numbers, the message says which unit would make it one they may have (:func:`_bare_depth_hint`).
+    """
     if values is None:
         return None
     where = f"[{which}.modification]"
 
-    def relief(name: str) -> Relief:
+    def relief(name: str, values: dict = values) -> Relief:
         starts = [key for key in (f"{name}_start", f"{name}_start_diameter", f"{name}_start_length") if key in values]
         if len(starts) > 1:
             raise CaseError(source, f"{where} {'/'.join(starts)}", f"give at most one start of the {name.replace('_', ' ')}; {len(starts)} are given")
@@ -999,16 +1006,58 @@ def _modification(values: dict | None, pair: GearPair, which: str, source: str) 
     if bool(tables) != ("deviation" in values):
         missing = "deviation" if tables else "deviation_roll_angle or deviation_diameter"
         raise CaseError(source, f"{where} {missing}", "missing: a measured table needs both its abscissa and its deviation values")
-    try:
-        measured = MeasuredDeviation(values[tables[0]], values["deviation"], tables[0].removeprefix("deviation_")) if tables else None
-        modification = ProfileModification(relief("tip_relief"), relief("root_relief"), values.get("slope_error", 0.0), measured)
+    def build(scaled: str | None = None, factor: float = 1.0) -> ProfileModification:
+        """The modification, with the depth ``scaled`` multiplied by ``factor`` (a unit tried for a message)."""
+        given = dict(values)
+        if scaled is not None:
+            given[scaled] = tuple(v * factor for v in given[scaled]) if isinstance(given[scaled], tuple) else given[scaled] * factor
+        measured = MeasuredDeviation(given[tables[0]], given["deviation"], tables[0].removeprefix("deviation_")) if tables else None
+        modification = ProfileModification(relief("tip_relief", given), relief("root_relief", given), given.get("slope_error", 0.0), measured)
         check_against_pair(modification, pair, which)
+        return modification
+
+    try:
+        return build()
     except GearInputError as exc:
         key = exc.parameter
         if key.endswith("_start"):  # name the key the start was given with
             key = next((k for k in (key, f"{key}_diameter", f"{key}_length") if k in values), key)
-        raise CaseError(source, f"{where} {key}", exc.detail) from None
-    return modification
+        raise CaseError(source, f"{where} {key}", exc.detail + _bare_depth_hint(key, raw or {}, unit_system, build)) from None
+
+
+def _check_added_material(pair: GearPair, modifications: dict, source: str) -> None:
+    """:func:`gearlib.modification.check_added_material` as a :class:`CaseError` naming ``[<gear>.modification] <key>``."""
+    if all(m is None for m in modifications.values()):
+        return
+    try:
+        check_added_material(pair, modifications["pinion_modification"], modifications["gear_modification"])
+    except GearInputError as exc:
+        raise CaseError(source, f"[{exc.gear}.modification] {exc.parameter}", exc.detail) from None
+
+
+_DEPTH_KEYS = ("tip_relief", "root_relief", "slope_error", "deviation")
+"""Keys of a modification table that are depths of material (a bare number is in the file's length unit)."""
+
+
+def _bare_depth_hint(key: str, raw: dict, unit_system: str, build) -> str:
+    """For a depth given in bare numbers that the modifications may not have: the unit that makes it one they may."""
+    if key not in _DEPTH_KEYS or key not in raw:
+        return ""
+    given = raw[key]
+    items = given if isinstance(given, list) else [given]
+    if not items or not all(u.is_real_number(v) for v in items):
+        return ""
+    bare = u.LENGTH.bare_unit[unit_system]
+    for unit in _LIKELY_UNITS[("length", unit_system)]:
+        factor = u.to_si(f"1 {unit}", u.LENGTH, unit_system) / u.to_si(f"1 {bare}", u.LENGTH, unit_system)
+        try:
+            build(key, factor)
+        except GearInputError:
+            continue
+        shown = ", ".join(f'"{float(v):g} {unit}"' for v in items[:3]) + (", ..." if len(items) > 3 else "")
+        shown = f"[{shown}]" if isinstance(given, list) else shown
+        return f"; a bare number in {'an' if unit_system == 'SI' else 'a'} {unit_system} file is in {bare}: did you mean {key} = {shown}?"
+    return ""
 
 
 def _preset_folder():

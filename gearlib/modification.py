@@ -427,6 +427,65 @@ def check_against_pair(modification: ProfileModification, pair: GearPair, which:
                 f"(diameter {2 * radii[0] * 1e3:.5g} to {2 * radii[1] * 1e3:.5g} mm); got {shown}",
                 which,
             )
+    for name, relief in (("tip_relief", modification.tip_relief), ("root_relief", modification.root_relief)):
+        if relief.active and relief_start_roll_angle(relief, pair, which, name) == (tip if name == "tip_relief" else sap):
+            given = {"roll_angle": "_start", "diameter": "_start_diameter", "length": "_start_length"}[relief.start_given_as]
+            end = "the tip" if name == "tip_relief" else "the start of active profile"
+            raise GearInputError(f"{name}{given}", f"must leave the relief a length: it starts at {end}, so the "
+                                 f"{relief.amount * 1e6:.4g} µm {name.replace('_', ' ')} would remove nothing", which)
+    _check_total_depth(modification, pair, which)
+
+
+def _depth(value: float) -> str:
+    """A depth of material for a message: µm up to a millimetre, mm beyond."""
+    return f"{value * 1e6:.4g} µm" if abs(value) < 1e-3 else f"{value * 1e3:.5g} mm"
+
+
+def _adds(deviation: float) -> str:
+    """What a deviation does, for a message: "adds 3 µm" (negative) or "removes 2 µm"."""
+    return f"adds {_depth(-deviation)}" if deviation < 0 else f"removes {_depth(abs(deviation))}"
+
+
+PROFILE_CHECK_POINTS = 241
+"""Roll angles over the active profile (and the measured table's points) at which the modifications' sum is
+checked against the tooth's half thickness (:func:`check_against_pair`). [-]"""
+
+
+def _check_total_depth(modification: ProfileModification, pair: GearPair, which: str) -> None:
+    """Refuse modifications whose sum removes more than half the tooth's thickness anywhere on the active profile.
+
+    The key named is the part that removes most there (``tip_relief``, ``root_relief``, ``slope_error`` or
+    ``deviation``); the message gives every part's share.
+    """
+    gear = _gear_of(pair, which)
+    sap, tip = active_profile(pair, which)
+    roll = np.linspace(sap, tip, PROFILE_CHECK_POINTS)
+    if modification.measured is not None:
+        roll = np.union1d(roll, np.clip(modification.measured.roll_angles(gear), sap, tip))
+    total = _summed(modification, pair, which, roll)
+    radius = np.hypot(1.0, roll) * gear.base_radius
+    deepest = maximum_relief(gear, radius)
+    worst = int(np.argmax(total - deepest))
+    if total[worst] <= deepest[worst]:
+        return
+    at = roll[worst : worst + 1]
+    parts = {
+        "tip_relief": ProfileModification(tip_relief=modification.tip_relief),
+        "root_relief": ProfileModification(root_relief=modification.root_relief),
+        "slope_error": ProfileModification(slope_error=modification.slope_error),
+        "deviation": ProfileModification(measured=modification.measured),
+    }
+    shares = {name: float(_summed(part, pair, which, at)[0]) for name, part in parts.items()}
+    shares = {name: share for name, share in shares.items() if share != 0.0}
+    key = max(shares, key=shares.get)
+    listed = ", ".join(f"{name} {_depth(share)}" for name, share in shares.items())
+    raise GearInputError(
+        key,
+        f"the modifications must remove at most half the tooth's thickness normal to the profile; at roll angle "
+        f"{np.degrees(roll[worst]):.4g} deg (diameter {2 * radius[worst] * 1e3:.5g} mm) that is {_depth(deepest[worst])}, "
+        f"and they remove {_depth(total[worst])} ({listed})",
+        which,
+    )
 
 
 def gear_deviation(modification: ProfileModification | None, pair: GearPair, which: str, roll_angle_of_gear):
@@ -460,6 +519,11 @@ def gear_deviation(modification: ProfileModification | None, pair: GearPair, whi
     if modification is None:
         return np.zeros_like(roll)
     check_against_pair(modification, pair, which)
+    return _summed(modification, pair, which, roll)
+
+
+def _summed(modification: ProfileModification, pair: GearPair, which: str, roll: np.ndarray) -> np.ndarray:
+    """:func:`gear_deviation` of a modification already checked against the pair. [m]"""
     gear = _gear_of(pair, which)
     sap, tip = active_profile(pair, which)
     total = np.zeros_like(roll)
@@ -502,6 +566,50 @@ def pair_separation(pair: GearPair, position, pinion_modification=None, gear_mod
     """
     pinion_roll, gear_roll = roll_angles_at(pair, position)
     return gear_deviation(pinion_modification, pair, "pinion", pinion_roll) + gear_deviation(gear_modification, pair, "gear", gear_roll)
+
+
+def check_added_material(pair: GearPair, pinion_modification=None, gear_modification=None, points: int = PROFILE_CHECK_POINTS) -> None:
+    """Refuse modifications that add more material to a tooth pair than the backlash leaves room for.
+
+    A pair's separation (:func:`pair_separation`, negative where material is
+    added) must be ``>= -backlash`` all along the path of contact, so that
+    the drive flanks let go before the back flanks strike (the dynamic
+    model's rule, :class:`gearlib.dynamics.GearSystem`).
+
+    Raises
+    ------
+    GearInputError
+        Naming the key of the gear and the part (``deviation``,
+        ``slope_error``, ...) that adds most at the worst position; its
+        ``gear`` is that gear.
+    """
+    position = pair.contact_positions(points)
+    separation = pair_separation(pair, position, pinion_modification, gear_modification)
+    worst = int(np.argmin(separation))
+    backlash = pair.normal_backlash
+    if separation[worst] >= -backlash:
+        return
+    rolls = dict(zip(GEARS, roll_angles_at(pair, position[worst : worst + 1])))
+    modifications = {"pinion": pinion_modification, "gear": gear_modification}
+    own = {which: float(gear_deviation(modifications[which], pair, which, rolls[which])[0]) for which in GEARS}
+    which = min(own, key=own.get)
+    modification = modifications[which]
+    parts = {
+        "tip_relief": ProfileModification(tip_relief=modification.tip_relief),
+        "root_relief": ProfileModification(root_relief=modification.root_relief),
+        "slope_error": ProfileModification(slope_error=modification.slope_error),
+        "deviation": ProfileModification(measured=modification.measured),
+    }
+    shares = {name: float(_summed(part, pair, which, rolls[which])[0]) for name, part in parts.items()}
+    key = min(shares, key=shares.get)
+    raise GearInputError(
+        key,
+        f"the two gears' modifications must add at most the normal backlash ({_depth(backlash)}: [mesh] backlash, and centre_distance) of material to a tooth pair, so that "
+        f"the drive flanks let go before the back flanks strike; at {_depth(position[worst] - pair.start_of_contact)} along the "
+        f"path of contact from its start (pinion roll angle {np.degrees(rolls['pinion'][0]):.4g} deg) they add "
+        f"{_depth(-separation[worst])} (the pinion {_adds(own['pinion'])}, the gear {_adds(own['gear'])})",
+        which,
+    )
 
 
 def deviation_curve(modification: ProfileModification | None, pair: GearPair, which: str, points: int = 121):

@@ -337,6 +337,15 @@ def test_a_measured_table_with_units_and_a_slope_error():
         ('deviation_roll_angle = [14, 20]\ndeviation = [0, "1 kg"]', "[pinion.modification] deviation[1]", "kg"),
         ("deviation_roll_angle = [14, 20]\ndeviation_diameter = [4.3, 4.5]\ndeviation = [0, 0]", "[pinion.modification] deviation_roll_angle/deviation_diameter", "one abscissa"),
         ("tip_releif = 0.001", "[pinion.modification] tip_releif", "did you mean 'tip_relief'?"),
+        # issue 25: the half-thickness limit for every depth and for their sum at each point
+        ('deviation_roll_angle = [14, 20, 25, 29]\ndeviation = ["0 mm", "30 mm", "0 mm", "0 mm"]', "[pinion.modification] deviation",
+         "must remove at most half the tooth's thickness normal to the profile; at roll angle 20 deg"),
+        ("slope_error = 0.05", "[pinion.modification] slope_error", "they remove 1.27 mm (slope_error 1.27 mm)"),
+        ('tip_relief = "0.6 mm"\ntip_relief_start = 20\nslope_error = "0.7 mm"', "[pinion.modification] slope_error",
+         "(tip_relief 600 µm, slope_error 700 µm)"),
+        ("tip_relief = 0.001\ntip_relief_start_length = 0", "[pinion.modification] tip_relief_start_length", "must leave the relief a length"),
+        ('deviation_roll_angle = [14, 20, 25, 29]\ndeviation = ["0 um", "-300 um", "0 um", "0 um"]', "[pinion.modification] deviation",
+         "must add at most the normal backlash"),
     ],
 )
 def test_bad_modification_values_are_one_line_errors_naming_the_table_and_key(lines, location, words):
@@ -353,3 +362,17 @@ def test_a_high_contact_ratio_case_builds_its_three_pair_cycle():
     cycle = case.mesh_cycle()
     assert cycle.pairs == 3 and set(np.unique(cycle.pairs_in_contact)) == {2, 3}
     assert len(cycle.to_dict()["pair_load_N"]) == 3
+
+
+def test_a_bare_depth_the_tooth_cannot_have_names_the_unit_it_probably_is_in():
+    """Issue 25: a bare table in a US file is in inches; one in an SI file in metres.  [0, 5, 10, 20] ran to dynamic
+    factors of thousands; now it is refused, and the message suggests the unit that gives a depth the tooth can have."""
+    us = error_of(modified("deviation_roll_angle = [14, 20, 25, 29]\ndeviation = [0, 5, 10, 20]"))
+    assert us.location == "[pinion.modification] deviation"
+    assert 'a bare number in a US file is in in: did you mean deviation = ["0 thou", "5 thou", "10 thou", ...]?' in us.message, str(us)
+    metric = preset_text("metric-shifted")
+    si = error_of(modified("deviation_diameter = [\"77 mm\", \"80 mm\", \"84 mm\"]\ndeviation = [0, 5, 10]", text=metric))
+    assert si.location == "[pinion.modification] deviation", str(si)
+    assert 'a bare number in an SI file is in m: did you mean deviation = ["0 um", "5 um", "10 um"]?' in si.message, str(si)
+    fine = loads_case(modified('deviation_roll_angle = [14, 29]\ndeviation = ["0 um", "-20 um"]'), "case.toml")  # within the backlash
+    assert fine.pinion_modification.measured.deviation == pytest.approx((0.0, -2e-5))

@@ -110,7 +110,7 @@ def test_slope_error_and_measured_table(pair):
 
 
 @settings(max_examples=40, deadline=None)
-@given(amount_um=st.floats(0.0, 50.0), fraction=st.floats(0.0, 1.0), shape=st.sampled_from(["linear", "parabolic"]))
+@given(amount_um=st.floats(0.0, 50.0), fraction=st.floats(1e-6, 1.0), shape=st.sampled_from(["linear", "parabolic"]))
 def test_relief_never_negative_never_above_its_amount_and_finite(amount_um, fraction, shape):
     pair = preset_pair()
     sap, tip = active_profile(pair, "gear")
