@@ -410,7 +410,7 @@ class Case:
             "lubrication": self.lubrication_cycle(cycle).to_dict(),
             "shafts": self.shafts_dict(),
             "modal": {"mesh_stiffness_N_per_m": system.mesh.mean, **system.modal().to_dict()},
-            "response": {**solutions.from_static.to_dict(), **solutions.to_dict()},
+            "response": _headline_response(solutions),
             "ratings": self.ratings_dict(),
             **({"sweep": self.sweep_dict()} if self.sweep else {}),
         }
@@ -522,7 +522,7 @@ def _likely_unit_hint(raw, spec: Key, unit_system: str, si: float) -> str:
 
 def _read_value(raw, spec: Key, location: str, source: str, unit_system: str, given_units: dict | None) -> float:
     """One numeric value: units, then plausibility (errors beyond hard limits, warnings beyond typical)."""
-    from .plausibility import KEY_RANGES, PlausibilityError, check_value
+    from .plausibility import BELOW_TYPICAL_NOTES, KEY_RANGES, PlausibilityError, check_value
 
     try:
         parsed = u.parse_value(raw, spec.quantity, unit_system)
@@ -531,8 +531,11 @@ def _read_value(raw, spec: Key, location: str, source: str, unit_system: str, gi
     if parsed.unit is not None and given_units is not None:
         given_units[location] = (raw, parsed.si, spec.quantity.si_unit)
     if spec.bounds is not None:
+        hint = _likely_unit_hint(raw, spec, unit_system, parsed.si)
+        if not hint and parsed.si < KEY_RANGES[spec.bounds].typical_low:
+            hint = BELOW_TYPICAL_NOTES.get(spec.bounds, "")
         try:
-            check_value(parsed.si, KEY_RANGES[spec.bounds], location, _likely_unit_hint(raw, spec, unit_system, parsed.si))
+            check_value(parsed.si, KEY_RANGES[spec.bounds], location, hint)
         except PlausibilityError as exc:
             raise CaseError(source, location, exc.detail) from None
     return parsed.si
@@ -769,7 +772,7 @@ def _check_mesh_stiffness(case: Case, source: str) -> None:
 
 def _check_sweep_variants(case: Case, source: str) -> None:
     """Every value of a ``[sweep]`` parameter gives a case the study can run (built here, before any sweep)."""
-    from .plausibility import KEY_RANGES, PlausibilityError, check_value
+    from .plausibility import BELOW_TYPICAL_NOTES, KEY_RANGES, PlausibilityError, check_value
     from .study import vary
 
     parameter = case.sweep["parameter"]
@@ -780,7 +783,7 @@ def _check_sweep_variants(case: Case, source: str) -> None:
         where = f"[sweep] values ({parameter} = {value:.4g} SI)"
         try:
             if bounds is not None:
-                check_value(value, KEY_RANGES[bounds], where)
+                check_value(value, KEY_RANGES[bounds], where, BELOW_TYPICAL_NOTES.get(bounds, "") if value < KEY_RANGES[bounds].typical_low else "")
             variant = vary(case, parameter, value)
             _stiffness_options({}, variant.pair, source)
             _check_gear_bodies(variant.pair, source)
@@ -1023,6 +1026,17 @@ def _modification(values: dict | None, pair: GearPair, which: str, source: str, 
         if key.endswith("_start"):  # name the key the start was given with
             key = next((k for k in (key, f"{key}_diameter", f"{key}_length") if k in values), key)
         raise CaseError(source, f"{where} {key}", exc.detail + _bare_depth_hint(key, raw or {}, unit_system, build)) from None
+
+
+def _headline_response(solutions) -> dict:
+    """The JSON ``response``: the motion reached from the static state.  Where that is no stable motion (an
+    unstable orbit, a motion that does not settle or keeps growing), ``dynamic_factor`` is null and the orbit's
+    own is ``unstable_dynamic_factor``: no headline number comes from a solution the gears do not stay on."""
+    response = {**solutions.from_static.to_dict(), **solutions.to_dict()}
+    if not solutions.from_static.attracting:
+        response["unstable_dynamic_factor"] = response["dynamic_factor"]
+        response["dynamic_factor"] = None
+    return response
 
 
 def _check_added_material(pair: GearPair, modifications: dict, source: str) -> None:
@@ -1303,15 +1317,19 @@ def format_summary(case: Case, sweep: bool = True) -> str:
         "  critical speeds: " + ", ".join(f"{n:.1f} rpm" for n in modal.critical_speeds),
         "",
         f"dynamic response at {case.speed_rpm:g} rpm (report §III.1):",
-        f"  {'dynamic factor':26s}{response.dynamic_factor:.4f}  (largest dynamic load / static load)",
+        f"  {'dynamic factor':26s}{response.dynamic_factor:.4f}  (largest dynamic load / static load)" if response.attracting else
+        f"  {'dynamic factor':26s}none: no stable motion was found from the static state (its unstable orbit's would be "
+        f"{response.dynamic_factor:.4g}; see the motion line)",
         f"  {'tooth separation':26s}{'yes' if response.separated else 'no'}",
         f"  {'motion':26s}{response.motion_summary()}",
         f"  {'solver':26s}{response.method}, {response.iterations} period map(s), residual {response.residual:.1e}"
         + ("" if response.attracting else "  NOT PERIODIC"),
     ]
     for other, how in solutions.others:
-        lines.append(f"  {'another stable solution':26s}{other.dynamic_factor:.4f}  (reached {how}): two solutions coexist at this speed; "
-                     f"the larger, {solutions.design.dynamic_factor:.4f}, is the design value")
+        stable = len(solutions.others) + (1 if response.attracting else 0)
+        count = "two solutions coexist" if stable == 2 else f"{stable} solutions coexist"
+        lines.append(f"  {'another stable solution':26s}{other.dynamic_factor:.4f}  (reached {how}): {count} at this speed; "
+                     f"the largest, {solutions.design.dynamic_factor:.4f}, is the design value")
     if case.given_units:
         lines += ["", "values given with their own units, as read (SI):"]
         for location, text, si, unit in case.given_units:

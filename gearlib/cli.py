@@ -40,7 +40,18 @@ def _run(args) -> int:
     except CaseError:
         raise
     except ValueError as exc:  # the model refuses the system it was given (a solver limit, say): the case's problem
+        from .dynamics.propagation import WorkCapError  # (on the error's path only: the command line starts without it)
+
+        if isinstance(exc, WorkCapError):  # in the case's words: no case key sets the solver's own arguments
+            raise CaseError(case.source, "", _work_cap_message(case, exc)) from None
         raise CaseError(case.source, "", str(exc)) from None
+
+
+def _work_cap_message(case, exc) -> str:
+    """A solver's work cap, said for a case: where, and what in the case makes a motion settle slowly."""
+    return (f"at {exc.speed_rpm:.4g} rpm the solver stopped at its work limit (gearlib.dynamics.MAX_SUBSTEP_EVALUATIONS) after "
+            f"{exc.periods} mesh periods without an answer: the motion settles slowly there; a lightly damped mesh "
+            f"([damping] mesh_ratio = {case.mesh_damping_ratio:.4g}) or a low speed ([operation] speed, [sweep] speed_min) makes it so")
 
 
 def _run_case(case, args, folder) -> int:

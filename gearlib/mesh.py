@@ -90,7 +90,9 @@ def pairs_per_cycle(pair: GearPair) -> int:
     """Rows ``P`` of a mesh cycle: the reference pair and every pair ahead that reaches D or before it (2 or 3). [-]"""
     pts = pair.line_of_action_points
     ahead = int(np.floor((pts["D"] * (1 + _ON_PATH) - pts["A"]) / pair.base_pitch))
-    return max(2, 1 + ahead)
+    # At most 2 ahead: the model covers contact ratios below 3 (check_contact_ratio).  The slack at D is relative
+    # to T1D, which for large gears is many base pitches: a contact ratio 1e-11 below 3 counted a fourth pair.
+    return max(2, 1 + min(ahead, 2))
 
 
 def static_load_sharing(pair_stiffness, pair_separation, in_mesh, total_load):

@@ -144,10 +144,19 @@ KEY_RANGES: dict[str, Range] = {
     "transmitted_load": Range("transmitted load", 1e-3, 1.0, 1e7, 1e9, "N"),
     "tooth_stiffness_scale": Range("tooth stiffness scale", 1e-3, 0.1, 10.0, 100.0, ""),
     "gear_inertia_scale": Range("gear inertia scale", 1e-3, 0.01, 100.0, 1e4, ""),
-    "mesh_ratio": Range("mesh damping ratio", 0.0, 0.0, 0.3, 1 - 1e-9, "", rule="within [0, 1)"),
+    "mesh_ratio": Range("mesh damping ratio", 0.0, 0.01, 0.3, 1 - 1e-9, "", rule="within [0, 1)"),
     "shaft_ratio": Range("shaft damping ratio", 0.0, 0.0, 0.1, 1 - 1e-9, "", rule="within [0, 1)"),
 }
 """Plausible range of each input key (by case-file key name), in SI."""
+
+BELOW_TYPICAL_NOTES: dict[str, str] = {
+    "mesh_ratio": (
+        "so lightly damped a mesh has only the shafts' damping to limit a resonance or a rattle across the backlash: "
+        "dynamic factors reach hundreds or thousands (they measure the missing damping, not the gears) and a motion "
+        "may not settle (response_type \"not settled\"); measured geared systems have 0.03 to 0.17 (report, Eq. III.13)"
+    ),
+}
+"""What a value below a key's typical range means, said in its warning (by ``KEY_RANGES`` name)."""
 
 RELATIVE_RANGES: dict[str, Range] = {
     "face_width_per_module": Range("face width / module", 0.5, 1.0, 40.0, 200.0, "modules"),

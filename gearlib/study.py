@@ -946,8 +946,11 @@ def solutions_at(system: GearSystem, speed_rpm: float, *, from_static=None, **so
     them; the other is found by following its branch: sweeping up from
     ``0.5 x`` the speed and down from ``2 x`` (:data:`SOLUTION_SEARCH_SPAN`,
     :data:`SOLUTION_SEARCH_POINTS` speeds each), as a rig run up or down to
-    that speed would.  Solutions whose dynamic factors differ by more than
-    :data:`COEXISTENCE_TOLERANCE` (relative) are distinct.
+    that speed would (not below the lowest speed the solver resolves,
+    :meth:`GearSystem.lowest_speed_rpm`); and from seeded starts
+    (:func:`seed_states`) within the sweeps' search domain
+    (:data:`SEARCH_DOMAIN`).  Solutions whose dynamic factors differ by more
+    than :data:`COEXISTENCE_TOLERANCE` (relative) are distinct.
 
     Parameters
     ----------
@@ -973,8 +976,12 @@ def solutions_at(system: GearSystem, speed_rpm: float, *, from_static=None, **so
         from_static = _attractor(system, from_static, None, solver_options)
     found = [from_static]
     others = []
+    lowest = system.lowest_speed_rpm() * (1.0 + 1e-9)  # the search never asks for a speed the solver cannot resolve
     for name, factor in (("up", SOLUTION_SEARCH_SPAN[0]), ("down", SOLUTION_SEARCH_SPAN[1])):
-        speeds = np.linspace(factor * speed_rpm, speed_rpm, SOLUTION_SEARCH_POINTS)
+        begin = max(factor * speed_rpm, lowest)
+        if name == "up" and begin >= speed_rpm:
+            continue  # at the lowest speed the solver resolves: nothing to sweep up from
+        speeds = np.linspace(begin, speed_rpm, SOLUTION_SEARCH_POINTS)
         order = np.argsort(speeds) if name == "up" else np.argsort(speeds)[::-1]
         linear = linear_steady_states(system, speeds, substeps=solver_options.get("substeps"))
         responses, _, _ = _branch(system, speeds, order, linear, solver_options, "", None)
@@ -982,8 +989,10 @@ def solutions_at(system: GearSystem, speed_rpm: float, *, from_static=None, **so
         if reached.attracting and all(abs(reached.dynamic_factor - r.dynamic_factor) > COEXISTENCE_TOLERANCE * max(reached.dynamic_factor, r.dynamic_factor)
                                     for r in found):
             found.append(reached)
-            others.append((reached, f"sweeping {name} from {factor * speed_rpm:.0f} rpm"))
-    for response, name in _seeded_solutions(system, float(speed_rpm), [r for r in found if r.periodic], solver_options):
+            others.append((reached, f"sweeping {name} from {begin:.4g} rpm"))
+    critical = float(np.max(system.modal().critical_speeds))
+    seeded = speed_rpm >= SEARCH_DOMAIN[0] * critical  # below, no resonance of the mesh mode to hold another branch (as a sweep)
+    for response, name in _seeded_solutions(system, float(speed_rpm), [r for r in found if r.periodic], solver_options) if seeded else ():
         if all(abs(response.dynamic_factor - r.dynamic_factor) > COEXISTENCE_TOLERANCE * max(response.dynamic_factor, r.dynamic_factor)
                for r in found):
             found.append(response)
@@ -1473,13 +1482,19 @@ def _attractor(system, orbit, before, solver_options, start=None):
     Floquet vector: the gears, arriving from the speed before, are near it),
     otherwise from the motion at the speed before (``before``, a response of
     the same branch); from ``start`` where one is given (a seeded start).
+    Where the search stops at its work cap before the motion settles (a
+    nearly undamped mesh), the orbit, ``response_type`` ``"not settled"``.
     """
-    from .dynamics.attractor import attractor_response
+    from .dynamics.attractor import AttractorWorkCapError, attractor_response
+    from .dynamics.response import NOT_SETTLED
 
     if start is None:
         start = orbit.initial_state if before is None or orbit.converged else before.initial_state
     options = {name: value for name, value in solver_options.items() if name != "settling_periods"}
-    return attractor_response(system, orbit.speed_rpm, initial_state=start, orbit=orbit, **options)
+    try:
+        return attractor_response(system, orbit.speed_rpm, initial_state=start, orbit=orbit, **options)
+    except AttractorWorkCapError as exc:  # a motion that does not settle (a nearly undamped mesh): no attractor, said so
+        return dataclasses.replace(orbit, response_type=NOT_SETTLED, period_multiple=max(exc.periods, 1))
 
 
 def _attractor_followed(system, trail: list, rpm: float, step, solver_options, attractors=True):

@@ -376,3 +376,53 @@ def test_a_bare_depth_the_tooth_cannot_have_names_the_unit_it_probably_is_in():
     assert 'a bare number in an SI file is in m: did you mean deviation = ["0 um", "5 um", "10 um"]?' in si.message, str(si)
     fine = loads_case(modified('deviation_roll_angle = [14, 29]\ndeviation = ["0 um", "-20 um"]'), "case.toml")  # within the backlash
     assert fine.pinion_modification.measured.deviation == pytest.approx((0.0, -2e-5))
+
+
+@pytest.mark.parametrize("ratio", ["0", "1e-6", "0.005"])
+def test_a_nearly_undamped_mesh_warns_what_its_numbers_mean(ratio):
+    """Issue 25: a mesh damping ratio of 0 or 1e-6 was inside the usual range and nothing warned, while a sweep
+    reported envelopes of hundreds to thousands.  Below 0.01 the warning says what such dynamic factors measure
+    (the report, with Eq. III.13: measured geared systems have 0.03 to 0.17)."""
+    messages = warnings_of(with_key("damping", "mesh_ratio", ratio))
+    assert any("so lightly damped a mesh" in m and "measure the missing damping" in m for m in messages), messages
+    sweep = modified("parameter = \"mesh_damping_ratio\"\nvalues = [0.1, 0.001]\nspeed_min = 1000\nspeed_max = 2000\npoints = 3", "sweep")
+    assert any("[sweep] values (mesh_damping_ratio = 0.001 SI)" in m and "so lightly damped" in m for m in warnings_of(sweep))
+    assert not any("lightly damped" in m for m in warnings_of(with_key("damping", "mesh_ratio", "0.03")))
+
+
+def test_no_headline_dynamic_factor_comes_from_a_solution_that_is_not_stable():
+    """Issue 25: a single-speed run put the dynamic factor of a solution marked unstable in the headline
+    response.dynamic_factor.  It is now null there (the orbit's own is unstable_dynamic_factor), and the summary
+    says that no stable motion was found."""
+    import dataclasses
+
+    from gearlib.case import _headline_response
+    from gearlib.dynamics import steady_state
+    from gearlib.study import Solutions
+
+    system = loads_case(BASE, "case.toml").gear_system()
+    stable = steady_state(system, 1000.0)
+    assert _headline_response(Solutions(stable))["dynamic_factor"] == stable.dynamic_factor
+    unstable = dataclasses.replace(stable, stable=False)
+    headline = _headline_response(Solutions(unstable))
+    assert headline["dynamic_factor"] is None and headline["unstable_dynamic_factor"] == stable.dynamic_factor
+
+
+def test_the_lowest_documented_speed_runs_and_a_work_cap_is_said_in_the_case_s_words(tmp_path, capsys, monkeypatch):
+    """Issue 25: at the documented minimum of 1 rpm the run failed in its search for other solutions at 0.5 rpm
+    (below what the solver resolves) and advised a speed the user did not ask for; a solver's work cap advised
+    max_iterations, which no case key sets.  Now the search starts no lower than GearSystem.lowest_speed_rpm, and a
+    work cap names the keys that make a motion settle slowly."""
+    from gearlib import dynamics
+
+    case = tmp_path / "slow.toml"
+    case.write_text(with_key("operation", "speed", "1"), encoding="utf-8")
+    code, out, err = run(capsys, "run", str(case))
+    assert code == 0 and "dynamic response at 1 rpm" in out, err
+    def capped(*args, **kwargs):  # a solver's work cap, as steady_state raises it
+        raise dynamics.WorkCapError(1.0, 40, "at 1 rpm the shooting solve gave up ...: lower max_iterations (60) or the substeps")
+
+    monkeypatch.setattr("gearlib.cli.format_summary", capped)
+    code, _, err = run(capsys, "run", str(case))
+    assert code == EXIT_BAD_INPUT and "the solver stopped at its work limit" in err and "[damping] mesh_ratio = 0.1" in err, err
+    assert "max_iterations" not in err and len(err.strip().splitlines()) == 1

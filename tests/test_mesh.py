@@ -351,3 +351,19 @@ def test_the_mean_holds_every_pair_in_mesh():
         scaled = mesh_cycle(pair, LOAD, stiffness_scale=scale, **relief_on_both(pair, 0.0010 * INCH))
         assert scaled.mean_mesh_stiffness == pytest.approx(scale * relieved.mean_mesh_stiffness, rel=1e-12)
         assert scaled.computed_mean_mesh_stiffness == relieved.mean_mesh_stiffness
+
+
+def test_a_contact_ratio_just_below_three_has_three_pairs_per_cycle():
+    """Issue 25: a contact ratio 1e-11 below 3 failed with an array-shape message.  The slack that keeps a pair
+    exactly at D in mesh is relative to T1D, which on large gears is many base pitches: (D (1 + 1e-12) - A) / p_b
+    then reached 3 and a fourth pair was counted.  The model covers contact ratios below 3 (three pairs at most)."""
+    from types import SimpleNamespace
+
+    from gearlib.mesh import pairs_per_cycle
+
+    for a_over_pitch in (0.5, 10.0, 100.0, 1e4):
+        pitch = 0.007
+        points = {"A": a_over_pitch * pitch, "D": (a_over_pitch + 3 - 1e-11) * pitch}
+        assert pairs_per_cycle(SimpleNamespace(line_of_action_points=points, base_pitch=pitch)) == 3
+        points = {"A": a_over_pitch * pitch, "D": (a_over_pitch + 1.6) * pitch}
+        assert pairs_per_cycle(SimpleNamespace(line_of_action_points=points, base_pitch=pitch)) == 2

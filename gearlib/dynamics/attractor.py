@@ -46,7 +46,7 @@ from .kernel import _pair_force, period_map, shoot, spectral_radius_bound
 from .periodic import (LINE_SEARCH_HALVINGS, MULTIPLIER_BOUND_MARGIN, MULTIPLIER_BOUND_SQUARINGS, ConvergenceWarning, _accepted_residual,
                        _largest_multiplier, _rescaled, steady_state)
 from .propagation import (SWITCH_REFINEMENTS, _contiguous_pair_laws, _one_blas_thread, _period_raw, _Propagators, _recording_of,
-                          _WorkCapReached)
+                          _WorkCapReached, WorkCapError)
 from .response import NOT_PERIODIC, UNBOUNDED, DynamicResponse, _response
 from .system import GearSystem, _load_scaled, _scale, _static_state
 
@@ -506,7 +506,8 @@ def attractor_response(system: GearSystem, speed_rpm: float, *, initial_state=No
             else:
                 response = _recorded(solved, props, speed_rpm, period, m, z, scale, max_period_multiple, orbit.method, bifurcation)
     except _WorkCapReached:
-        raise ValueError(
+        raise AttractorWorkCapError(
+            speed_rpm, props.periods,
             f"at {speed_rpm:.4g} rpm the attractor search gave up after {props.periods} mesh periods of {n} intervals x {m} substeps "
             f"({props.work:.3g} substeps advanced, switching exponentials included; at most {dynamics.MAX_SUBSTEP_EVALUATIONS:.3g}, "
             f"gearlib.dynamics.MAX_SUBSTEP_EVALUATIONS): lower gearlib.dynamics.ATTRACTOR_SETTLING_PERIODS "
@@ -517,6 +518,14 @@ def attractor_response(system: GearSystem, speed_rpm: float, *, initial_state=No
         raise ValueError(f"at {speed_rpm:.4g} rpm the attractor cannot be computed in double precision ({exc}): check the "
                          f"inertias, stiffnesses and load of the system") from exc
     return _finished(response, load_scale, system, speed_rpm)
+
+
+class AttractorWorkCapError(WorkCapError):
+    """:func:`attractor_response` stopped at :data:`gearlib.dynamics.MAX_SUBSTEP_EVALUATIONS` before the motion settled.
+
+    ``periods`` is how many mesh periods it advanced.  A sweep takes it for a motion that has not settled
+    (``response_type`` ``"not settled"``), as a nearly undamped mesh gives.
+    """
 
 
 def periodic_orbit(system: GearSystem, speed_rpm: float, *, period_multiple: int = 2, initial_state=None, settling_periods: int = 0,
@@ -599,7 +608,8 @@ def periodic_orbit(system: GearSystem, speed_rpm: float, *, period_multiple: int
                                          multiplier < 1.0 + dynamics.STABILITY_TOLERANCE, "shooting", z0, period_label(own), multiplier,
                                          None)
     except _WorkCapReached:
-        raise ValueError(
+        raise WorkCapError(
+            speed_rpm, props.periods,
             f"at {speed_rpm:.4g} rpm the {k}-period orbit's solve gave up after {props.periods} mesh periods of {n} intervals x {m} "
             f"substeps ({props.work:.3g} substeps advanced; at most {dynamics.MAX_SUBSTEP_EVALUATIONS:.3g}, "
             f"gearlib.dynamics.MAX_SUBSTEP_EVALUATIONS): lower settling_periods ({settling_periods}) or raise the cap"

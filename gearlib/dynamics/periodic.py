@@ -14,7 +14,7 @@ from .. import dynamics  # the package: its module settings are read at call tim
 from .contact import X
 from .kernel import all_finite, periodicity_residual, shoot, spectral_radius_bound
 from .propagation import (SWITCH_REFINEMENTS, _keeps_schedule, _linear_solutions, _one_blas_thread, _period, _period_raw, _Propagators,
-                          _recording_of, _WorkCapReached)
+                          _recording_of, _WorkCapReached, WorkCapError)
 from .response import DynamicResponse, _response
 from .system import GearSystem, _load_scaled, _scale, _static_state
 
@@ -184,7 +184,8 @@ def _steady_state(system, speed_rpm, method, substeps, tolerance, max_iterations
             if not largest_multiplier < 1.0 + dynamics.STABILITY_TOLERANCE - MULTIPLIER_BOUND_MARGIN:
                 largest_multiplier = _largest_multiplier(jac)  # near or above 1: the eigenvalues decide, and the warning names them
     except _WorkCapReached:
-        raise ValueError(
+        raise WorkCapError(
+            speed_rpm, props.periods,
             f"at {speed_rpm:.4g} rpm the {method} solve gave up after {props.periods} mesh periods of {n} intervals x {m} substeps "
             f"({props.work:.3g} substeps advanced, switching exponentials included; at most {dynamics.MAX_SUBSTEP_EVALUATIONS:.3g}, "
             f"gearlib.dynamics.MAX_SUBSTEP_EVALUATIONS): lower max_iterations ({max_iterations}) or the substeps, or check the "
@@ -446,6 +447,6 @@ def settled_states(system: GearSystem, speed_rpm: float, states, periods: int, *
                     z[:6] *= load_scale
                 ends.append(z)
     except _WorkCapReached:
-        raise ValueError(f"at {speed_rpm:.4g} rpm {len(starts)} x {periods} mesh periods of {system.mesh.intervals} intervals x {m} substeps "
+        raise WorkCapError(speed_rpm, len(starts) * periods, f"at {speed_rpm:.4g} rpm {len(starts)} x {periods} mesh periods of {system.mesh.intervals} intervals x {m} substeps "
                          f"are more than {dynamics.MAX_SUBSTEP_EVALUATIONS:.3g} substeps (gearlib.dynamics.MAX_SUBSTEP_EVALUATIONS)") from None
     return ends

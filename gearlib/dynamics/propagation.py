@@ -27,7 +27,19 @@ from .system import GearSystem, _generators, _kept_on, _load_scale, _scale, _sta
 
 
 class _WorkCapReached(Exception):
-    """Internal: a solve used up :data:`MAX_SUBSTEP_EVALUATIONS`; steady_state turns it into a ValueError."""
+    """Internal: a solve used up :data:`MAX_SUBSTEP_EVALUATIONS`; steady_state turns it into a :class:`WorkCapError`."""
+
+
+class WorkCapError(ValueError):
+    """A solve, search or integration stopped at :data:`gearlib.dynamics.MAX_SUBSTEP_EVALUATIONS`.
+
+    ``speed_rpm`` is where, ``periods`` how many mesh periods it advanced.  The message names the
+    function's own arguments; a case run says it in the case's words (a lightly damped mesh, a low speed).
+    """
+
+    def __init__(self, speed_rpm: float, periods: int, message: str):
+        self.speed_rpm, self.periods = float(speed_rpm), int(periods)
+        super().__init__(message)
 
 
 class _Propagators:

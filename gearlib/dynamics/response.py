@@ -14,6 +14,7 @@ from .system import _kept_on
 NOT_PERIODIC = "not periodic"
 """``DynamicResponse.response_type`` of a recorded attractor that is no periodic orbit found."""
 UNBOUNDED = "unbounded"
+NOT_SETTLED = "not settled"
 """``DynamicResponse.response_type`` of a recorded motion that keeps growing: no attractor (not attracting)."""
 
 
@@ -102,7 +103,10 @@ class DynamicResponse:
         fields are the envelope of a recorded stretch (quasi-periodic or
         chaotic motion); or ``"unbounded"``: the recorded motion kept
         growing (no attractor; not :attr:`attracting`, and its numbers say
-        only where the record stopped).
+        only where the record stopped); or ``"not settled"``: the motion did
+        not settle within the attractor search's work (a nearly undamped
+        mesh: not :attr:`attracting`, and its numbers are the unstable
+        period-1 orbit's).
     period_multiple : int
         ``k``: mesh periods of the orbit, or the mesh periods recorded for
         ``"not periodic"``. [-]
@@ -163,6 +167,9 @@ class DynamicResponse:
         lost = "" if self.bifurcation is None else f"; the period-1 orbit is unstable: {self.bifurcation}"
         if self.response_type == NOT_PERIODIC:
             kind = f"not periodic: envelope of {self.period_multiple} recorded mesh periods{lost}"
+        elif self.response_type == NOT_SETTLED:
+            return (f"not settled: no attractor found in {self.period_multiple} mesh periods{lost} (a lightly damped mesh settles "
+                    f"slowly, if at all); no stable motion, and the dynamic factor {self.dynamic_factor:.4g} is the unstable period-1 orbit's")
         elif self.response_type == UNBOUNDED:
             return (f"unbounded: the motion kept growing over {self.period_multiple} recorded mesh periods{lost}; "
                     f"no attractor (the model's linear tooth spring lets a rattle across the backlash grow without limit)")

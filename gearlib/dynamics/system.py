@@ -467,6 +467,11 @@ class GearSystem:
             raise ValueError(f"speed_rpm must be > 0 and large enough for a finite mesh period 60 / (z1 n); got {speed_rpm}")
         return period
 
+    def lowest_speed_rpm(self) -> float:
+        """The lowest pinion speed :meth:`substeps` admits (:data:`gearlib.dynamics.MAX_SUBSTEPS_PER_INTERVAL`). [rpm]"""
+        samples = self._highest_natural_frequency * dynamics.SAMPLES_PER_PERIOD_OF_HIGHEST_MODE
+        return 60.0 * samples / (self.pinion_teeth * self.mesh.intervals * dynamics.MAX_SUBSTEPS_PER_INTERVAL)
+
     def substeps(self, speed_rpm: float) -> int:
         """Substeps per interval: at least 20 samples per period of the highest mode.
 
