@@ -748,7 +748,9 @@ def _check_operation(case: Case, source: str) -> None:
     if case.sweep:
         speeds.append(case.sweep["speed_max"])
     load_key = f"[operation] {case.load_key}"
-    where = {"face_width": "[{gear}] face_width", "backlash": "[mesh] backlash", "load": load_key,
+    from_centre = case.pair.normal_backlash > case.pair.backlash_allowance  # the centre distance opens it (too)
+    backlash_key = ("[mesh] backlash/center_distance" if case.pair.backlash_allowance > 0 else "[mesh] center_distance") if from_centre else "[mesh] backlash"
+    where = {"face_width": "[{gear}] face_width", "backlash": backlash_key, "load": load_key,
              "speed": "[sweep] speed_max" if len(speeds) > 1 and speeds[1] > speeds[0] else "[operation] speed"}
     try:
         check_pair_operation(case.pair, case.transmitted_load, speeds, where)
@@ -780,11 +782,18 @@ def _check_sweep_variants(case: Case, source: str) -> None:
               "tooth_stiffness_scale": "tooth_stiffness_scale", "gear_inertia_scale": "gear_inertia_scale",
               "shaft_stiffness": "shaft_stiffness"}.get(parameter)
     for value in case.sweep["values"]:
-        where = f"[sweep] values ({parameter} = {value:.4g} SI)"
+        where = f"[sweep] values ({parameter} = {value:.4g}{'/in' if parameter == 'diametral_pitch' else ' SI'})"
         try:
             if bounds is not None:
                 check_value(value, KEY_RANGES[bounds], where, BELOW_TYPICAL_NOTES.get(bounds, "") if value < KEY_RANGES[bounds].typical_low else "")
             variant = vary(case, parameter, value)
+            try:  # the modifications, on the variant's teeth
+                for which in ("pinion", "gear"):
+                    if getattr(variant, f"{which}_modification") is not None:
+                        check_against_pair(getattr(variant, f"{which}_modification"), variant.pair, which)
+                check_added_material(variant.pair, variant.pinion_modification, variant.gear_modification)
+            except GearInputError as exc:
+                raise CaseError(source, f"[{exc.gear}.modification] {exc.parameter}", exc.detail) from None
             _stiffness_options({}, variant.pair, source)
             _check_gear_bodies(variant.pair, source)
             _check_operation(variant, source)

@@ -58,8 +58,9 @@ def _run_case(case, args, folder) -> int:
     if folder is not None and not case.sweep:
         raise CaseError(case.source, "[sweep]", "--out writes the sweep, but the case has no [sweep] section")
     if args.json:
+        result = case.to_dict()  # (a model's refusal here is the case's error, said as it is: _run)
         try:
-            text = json.dumps(case.to_dict(), indent=2, allow_nan=False)
+            text = json.dumps(result, indent=2, allow_nan=False)
         except ValueError as exc:  # a NaN or infinity: never written
             raise CaseError(case.source, "", f"the result holds a number that is not finite ({exc}); nothing was written") from None
         print(text)

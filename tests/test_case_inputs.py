@@ -426,3 +426,26 @@ def test_the_lowest_documented_speed_runs_and_a_work_cap_is_said_in_the_case_s_w
     code, _, err = run(capsys, "run", str(case))
     assert code == EXIT_BAD_INPUT and "the solver stopped at its work limit" in err and "[damping] mesh_ratio = 0.1" in err, err
     assert "max_iterations" not in err and len(err.strip().splitlines()) == 1
+
+
+def test_errors_after_parsing_name_the_key_the_file_wrote(tmp_path, capsys, monkeypatch):
+    """Issue 25: a [sweep] diametral_pitch variant whose relief leaves the profile said "not finite" without naming
+    the variant; a centre distance that opens the backlash blamed [mesh] backlash, which the file did not set; a
+    model's refusal under --json was called "a number that is not finite"."""
+    rig = preset_text("nasa-gear-noise-rig").replace("root_fillet_radius = 0.05", "root_fillet_radius = 0.001").replace("tip_diameter = 3.738", "")
+    variant = error_of(rig + '\n[sweep]\nparameter = "diametral_pitch"\nvalues = [8, 200]\nspeed_min = 1000\nspeed_max = 5000\npoints = 5\n')
+    assert variant.location == "[sweep] values (diametral_pitch = 200/in)", str(variant)
+    assert variant.message.startswith("[pinion.modification] tip_relief_start: must lie on the active profile"), str(variant)
+    opened = BASE.replace("backlash = 0.004 ", "backlash = 0.0 ").replace("[mesh]\n", "[mesh]\ncenter_distance = 4.53\n")
+    assert any(m.startswith("[mesh] center_distance: normal backlash / module") for m in warnings_of(opened))
+    case = tmp_path / "case.toml"
+    case.write_text(modified('deviation_roll_angle = [14, 20]\ndeviation = ["0 um", "1 um"]'), encoding="utf-8")
+    code, out, err = run(capsys, "run", str(case), "--json")
+    assert code == 0 and '"dynamic_factor"' in out and "not finite" not in err
+
+    def refusing(self):
+        raise ValueError("pair_separation must be >= -backlash (a model's own rule)")
+
+    monkeypatch.setattr("gearlib.case.Case.to_dict", refusing)
+    code, _, err = run(capsys, "run", str(case), "--json")
+    assert code == EXIT_BAD_INPUT and "pair_separation must be >= -backlash" in err and "not finite" not in err, err
