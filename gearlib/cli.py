@@ -21,6 +21,7 @@ from __future__ import annotations
 import argparse
 import json
 import os
+import stat
 import sys
 import warnings
 from pathlib import Path
@@ -57,6 +58,10 @@ def _work_cap_message(case, exc) -> str:
 def _run_case(case, args, folder) -> int:
     if folder is not None and not case.sweep:
         raise CaseError(case.source, "[sweep]", "--out writes the sweep, but the case has no [sweep] section")
+    if folder is not None:  # every output checked before any work is done or anything is written
+        for path in _sweep_paths(case, folder).values():
+            _check_writable_file(path, folder_to_be_made=not _is_dir(folder))
+        _made(folder)
     if args.json:
         result = case.to_dict()  # (a model's refusal here is the case's error, said as it is: _run)
         try:
@@ -71,19 +76,41 @@ def _run_case(case, args, folder) -> int:
     return 0
 
 
+def _is_dir(path: Path) -> bool:
+    """Whether ``path`` is a folder (False where it cannot even be looked at: a name too long, say)."""
+    try:
+        return path.is_dir()
+    except OSError:
+        return False
+
+
 def _output_folder(out: str) -> Path:
-    """The ``--out`` folder, made (if need be) and checked before any work is done."""
+    """The ``--out`` folder, checked before any work is done (made by :func:`_made` once its files are checked too)."""
     folder = Path(out)
     where = f"--out {_short(out)}"
-    if folder.exists() and not folder.is_dir():
+    limit = _name_limit(folder.parent)
+    if len(os.fsencode(folder.name)) > limit:
+        raise CaseError(where, "", f"cannot be made: its name is {len(os.fsencode(folder.name))} bytes, and the file system allows {limit}")
+    try:
+        exists, is_folder = folder.exists(), folder.is_dir()
+    except OSError as exc:
+        raise CaseError(where, "", f"cannot be made: {exc.strerror or exc}") from None
+    if exists and not is_folder:
         raise CaseError(where, "", "is a file, not a folder; --out takes a folder to write the sweep's CSV and PNG into")
+    on_the_way = next((p for p in folder.absolute().parents if p.exists()), None)
+    if not exists and on_the_way is not None and not on_the_way.is_dir():
+        raise CaseError(where, "", f"cannot be made: {_short(str(on_the_way))} is a file, not a folder")
+    if exists and not os.access(folder, os.W_OK | os.X_OK) or not exists and on_the_way is not None and not os.access(on_the_way, os.W_OK | os.X_OK):
+        raise CaseError(where, "", "is not writable")
+    return folder
+
+
+def _made(folder: Path) -> None:
+    """Make the ``--out`` folder (its parents too), where it does not exist yet."""
     try:
         folder.mkdir(parents=True, exist_ok=True)
     except OSError as exc:
-        raise CaseError(where, "", f"cannot be made: {exc.strerror or exc}") from None
-    if not os.access(folder, os.W_OK | os.X_OK):
-        raise CaseError(where, "", "is not writable")
-    return folder
+        raise CaseError(f"--out {_short(str(folder))}", "", f"cannot be made: {exc.strerror or exc}") from None
 
 
 def _short(text: str, limit: int = 80) -> str:
@@ -101,18 +128,68 @@ def _write_sweep(case, folder: Path, quiet: bool) -> None:
     from .study import study_frame
 
     result = case.run_sweep(progress=not quiet)
-    stem = Path(case.source).stem
+    paths = _sweep_paths(case, folder)
     if isinstance(result, dict):
         parameter = case.sweep["parameter"]
-        study_frame(result, parameter).to_csv(folder / f"{stem}-sweep.csv", index=False)
+        study_frame(result, parameter).to_csv(paths["table"], index=False)
         figure = figure_parameter_effect(result, parameter, "III.4", f"dynamic factor against speed for each {parameter}")
     else:
-        result.summary_frame().to_csv(folder / f"{stem}-sweep.csv", index=False)
-        result.to_csv(folder / f"{stem}-sweep-positions.csv")
+        result.summary_frame().to_csv(paths["table"], index=False)
+        result.to_csv(paths["positions"])
         figure = figure_dynamic_factor(result)
-    figure.savefig(folder / f"{stem}-sweep.png", dpi=120)
+    figure.savefig(paths["plot"], dpi=120)
     if not quiet:
-        print(f"wrote {folder / (stem + '-sweep.csv')} and {folder / (stem + '-sweep.png')}")
+        print(f"wrote {paths['table']} and {paths['plot']}")
+
+
+def _sweep_paths(case, folder: Path) -> dict:
+    """The files ``--out`` writes for the case's sweep: ``{"table": ..., "positions": ..., "plot": ...}`` (no positions
+    table for a parameter study)."""
+    stem = Path(case.source).stem
+    paths = {"table": folder / f"{stem}-sweep.csv", "positions": folder / f"{stem}-sweep-positions.csv", "plot": folder / f"{stem}-sweep.png"}
+    if case.sweep.get("parameter"):
+        del paths["positions"]
+    return paths
+
+
+def _check_writable_file(path: Path, folder_to_be_made: bool = False) -> None:
+    """Refuse (exit 2, naming the path) a file that cannot be written: a name longer than the file system allows,
+    a folder or other non-file already there, or a folder on the way that is a file or does not exist (unless it is
+    ``folder_to_be_made``, checked by :func:`_output_folder`)."""
+    where = _short(str(path))
+    limit = _name_limit(path.parent)
+    if len(os.fsencode(path.name)) > limit:
+        raise CaseError(where, "", f"cannot be written: its name is {len(os.fsencode(path.name))} bytes, and the file system allows {limit}")
+    if folder_to_be_made:
+        return
+    folder = path.absolute().parent
+    if not _is_dir(folder):
+        on_the_way = next((p for p in [folder, *folder.parents] if p.exists()), None)
+        reason = f"{_short(str(on_the_way))} is a file, not a folder" if on_the_way is not None and not on_the_way.is_dir() else \
+            f"the folder {_short(str(folder))} does not exist"
+        raise CaseError(where, "", f"cannot be written: {reason}")
+    try:
+        mode = path.stat().st_mode
+    except FileNotFoundError:
+        mode = None
+    except OSError as exc:
+        raise CaseError(where, "", f"cannot be written: {exc.strerror or exc}") from None
+    if mode is not None and stat.S_ISDIR(mode):
+        raise CaseError(where, "", "is a folder: the file cannot be written there")
+    if mode is not None and not stat.S_ISREG(mode):
+        raise CaseError(where, "", "exists and is not a regular file")
+    if mode is not None and not os.access(path, os.W_OK) or mode is None and not os.access(folder, os.W_OK | os.X_OK):
+        raise CaseError(where, "", "cannot be written: not writable")
+
+
+def _name_limit(folder: Path) -> int:
+    """Longest file name (bytes) the file system of ``folder`` (or of its nearest existing parent) allows."""
+    for place in [folder, *folder.absolute().parents]:
+        try:
+            return int(os.pathconf(place, "PC_NAME_MAX"))
+        except (OSError, ValueError):
+            continue
+    return 255
 
 
 def _presets(args) -> int:
@@ -127,15 +204,12 @@ def _presets(args) -> int:
 def _init(args) -> int:
     text = preset_text(args.name)
     target = Path(args.path) if args.path else Path(f"{args.name}.toml")
-    if target.is_dir():  # a folder: write NAME.toml into it
+    if len(os.fsencode(target.name)) <= _name_limit(target.parent) and _is_dir(target):  # a folder: write NAME.toml into it
         target = target / f"{args.name}.toml"
     where = _short(str(target))
+    _check_writable_file(target)
     if target.exists() and not args.force:
         raise CaseError(where, "", "file exists; pass --force to overwrite it")
-    if target.exists() and not target.is_file():
-        raise CaseError(where, "", "exists and is not a regular file; give a file name")
-    if not target.absolute().parent.is_dir():
-        raise CaseError(where, "", f"cannot be written: the folder {_short(str(target.absolute().parent))} does not exist")
     try:
         target.write_text(text, encoding="utf-8")
     except OSError as exc:

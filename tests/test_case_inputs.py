@@ -449,3 +449,28 @@ def test_errors_after_parsing_name_the_key_the_file_wrote(tmp_path, capsys, monk
     monkeypatch.setattr("gearlib.case.Case.to_dict", refusing)
     code, _, err = run(capsys, "run", str(case), "--json")
     assert code == EXIT_BAD_INPUT and "pair_separation must be >= -backlash" in err and "not finite" not in err, err
+
+
+def test_every_output_is_checked_before_any_is_written(tmp_path, capsys):
+    """Issue 25: an --out folder where a CSV or PNG name is already a folder, or a name longer than the file system
+    allows (init and --out), exited 70 as a bug after part of the output was written.  Now each is exit 2 naming
+    the path, and nothing is written."""
+    sweep = BASE + "\n[sweep]\nspeed_min = 1000\nspeed_max = 2000\npoints = 3\n"
+    case = tmp_path / "c.toml"
+    case.write_text(sweep, encoding="utf-8")
+    out = tmp_path / "out"
+    (out / "c-sweep.png").mkdir(parents=True)
+    code, _, err = run(capsys, "run", str(case), "--out", str(out))
+    assert code == EXIT_BAD_INPUT and "c-sweep.png: is a folder" in err and len(err.strip().splitlines()) == 1, err
+    assert sorted(p.name for p in out.iterdir()) == ["c-sweep.png"]  # nothing else written
+    long_case = tmp_path / ("y" * 245 + ".toml")  # its outputs' names run past 255 bytes
+    long_case.write_text(sweep, encoding="utf-8")
+    code, _, err = run(capsys, "run", str(long_case), "--out", str(tmp_path / "fresh"))
+    assert code == EXIT_BAD_INPUT and "cannot be written: its name is 265 bytes, and the file system allows" in err, err
+    assert not (tmp_path / "fresh").exists()
+    code, _, err = run(capsys, "init", "nasa-baseline", str(tmp_path / ("x" * 300 + ".toml")))
+    assert code == EXIT_BAD_INPUT and "its name is 305 bytes" in err, err
+    code, _, err = run(capsys, "init", "nasa-baseline", str(case / "x.toml"))
+    assert code == EXIT_BAD_INPUT and "c.toml is a file, not a folder" in err, err
+    code, _, err = run(capsys, "run", str(case), "--out", str(case / "sub"))
+    assert code == EXIT_BAD_INPUT and "is a file, not a folder" in err, err
