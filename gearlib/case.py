@@ -644,6 +644,9 @@ def parse_case(data: dict, source: str = "<case>") -> Case:
         if key not in TOP_LEVEL_KEYS:
             if key in NOT_MODELLED_KEYS:
                 raise CaseError(source, str(key), NOT_MODELLED_KEYS[key])
+            if str(key).rstrip("s") in ("modification", "profile_modification"):  # a table of each gear, not of the file
+                raise CaseError(source, f"[{_key_name(key)}]", "unknown section; a profile modification belongs to one gear: "
+                                "[pinion.modification] or [gear.modification]")
             raise CaseError(source, _key_name(key), "unknown key" + _suggest(str(key), [*TOP_LEVEL_KEYS, *SECTIONS]))
     unit_system = data.get("units", "US")
     if unit_system not in u.UNIT_SYSTEMS:
@@ -740,14 +743,15 @@ def _check_gear_bodies(pair: GearPair, source: str) -> None:
         raise CaseError(source, exc.location, exc.detail) from None
 
 
-def _check_operation(case: Case, source: str) -> None:
-    """Face width, backlash, pitch-line velocity and contact stress of the case (gearlib.plausibility)."""
+def _check_operation(case: Case, source: str, sweep_value: str | None = None) -> None:
+    """Face width, backlash, pitch-line velocity and contact stress of the case (gearlib.plausibility); for a
+    ``[sweep]`` variant, ``sweep_value`` names the value its load comes from."""
     from .plausibility import PlausibilityError, check_pair_operation
 
     speeds = [case.speed_rpm]
     if case.sweep:
         speeds.append(case.sweep["speed_max"])
-    load_key = f"[operation] {case.load_key}"
+    load_key = sweep_value if sweep_value is not None and case.sweep.get("parameter") == "transmitted_load" else f"[operation] {case.load_key}"
     from_centre = case.pair.normal_backlash > case.pair.backlash_allowance  # the centre distance opens it (too)
     backlash_key = ("[mesh] backlash/center_distance" if case.pair.backlash_allowance > 0 else "[mesh] center_distance") if from_centre else "[mesh] backlash"
     where = {"face_width": "[{gear}] face_width", "backlash": backlash_key, "load": load_key,
@@ -796,11 +800,11 @@ def _check_sweep_variants(case: Case, source: str) -> None:
                 raise CaseError(source, f"[{exc.gear}.modification] {exc.parameter}", exc.detail) from None
             _stiffness_options({}, variant.pair, source)
             _check_gear_bodies(variant.pair, source)
-            _check_operation(variant, source)
+            _check_operation(variant, source, where)
         except GearInputError as exc:
             raise _gear_error(exc, source, prefix=where) from None
         except CaseError as exc:
-            raise CaseError(source, where, f"{exc.location}: {exc.message}") from None
+            raise CaseError(source, where, exc.message if exc.location == where else f"{exc.location}: {exc.message}") from None
         except PlausibilityError as exc:
             detail = exc.detail if exc.location == where else f"{exc.location}: {exc.detail}"
             raise CaseError(source, where, detail) from None

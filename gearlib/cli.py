@@ -114,9 +114,9 @@ def _made(folder: Path) -> None:
 
 
 def _short(text: str, limit: int = 80) -> str:
-    """A path as messages show it, cut to ``limit`` characters."""
+    """A path as messages show it, cut to ``limit`` characters: its end, where the file's own name is."""
     text = str(text)
-    return text if len(text) <= limit else text[: limit - 1] + "…"
+    return text if len(text) <= limit else "…" + text[len(text) - limit + 1 :]
 
 
 def _write_sweep(case, folder: Path, quiet: bool) -> None:

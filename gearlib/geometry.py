@@ -80,6 +80,15 @@ class UndercutWarning(GeometryWarning):
     """
 
 
+def _below_one(ratio: float) -> str:
+    """A ratio just below 1 for a message, with the digits that show it is below ("0.99999", not "1")."""
+    for digits in range(4, 18):
+        text = f"{ratio:.{digits}g}"
+        if float(text) < 1.0:
+            return text
+    return repr(ratio)
+
+
 class GearInputError(ValueError):
     """A gear or gear-pair parameter breaks a rule.
 
@@ -1595,7 +1604,7 @@ class GearPair:
         _check(
             self.contact_ratio >= 1.0,
             "contact_ratio",
-            f"{self.contact_ratio:.4g} is below 1: the teeth lose contact between pairs; "
+            f"{_below_one(self.contact_ratio)} is below 1: the teeth lose contact between pairs; "
             "increase the addendum, the teeth, or reduce the centre distance",
         )
 

@@ -50,6 +50,7 @@ import pandas as pd
 
 from ._checks import require
 from .geometry import GearInputError, GearPair
+from .plausibility import shown_apart
 from .modification import ProfileModification, deviation_curve, pair_separation
 from .stiffness import FILLET_ANGLE_DEG, ToothModel, pair_compliance
 
@@ -81,7 +82,7 @@ def check_contact_ratio(pair: GearPair) -> float:
     if not low <= ratio < high:
         raise GearInputError(
             "contact_ratio",
-            f"must be within [{low:g}, {high:g}) (at most three tooth pairs in contact); got {ratio:.4f}",
+            f"must be within [{low:g}, {high:g}) (at most three tooth pairs in contact); got {shown_apart(ratio, low if ratio < low else high)}",
         )
     return ratio
 

@@ -106,9 +106,10 @@ class Range:
     scale: float = 1.0
     rule: str = ""
 
-    def show(self, value: float) -> str:
-        """``value`` [SI] in the range's unit, four significant digits."""
-        return f"{value / self.scale:.4g} {self.unit}".rstrip()
+    def show(self, value: float, apart_from: float | None = None) -> str:
+        """``value`` [SI] in the range's unit, four significant digits; more where it would otherwise print as
+        ``apart_from`` (a limit it breaks: "at most 300 m/s; got 300.0001 m/s", not "got 300 m/s")."""
+        return f"{shown_apart(value / self.scale, None if apart_from is None else apart_from / self.scale)} {self.unit}".rstrip()
 
     def hard_text(self) -> str:
         return f"{self.show(self.low)} to {self.show(self.high)}"
@@ -182,6 +183,18 @@ mesh cycle, cantilever segments, values of a swept parameter).  They bound the
 memory and the time of one run; the report uses 121 positions and 20 segments."""
 
 
+def shown_apart(value: float, limit: float | None = None, digits: int = 4) -> str:
+    """``value`` to ``digits`` significant digits, or as many more (up to 17) as it takes not to print as ``limit``."""
+    text = f"{value:.{digits}g}"
+    if limit is None or value == limit:
+        return text
+    for more in range(digits, 18):
+        text = f"{value:.{more}g}"
+        if text != f"{limit:.{more}g}":
+            return text
+    return text
+
+
 def check_value(value: float, bounds: Range, location: str, hint: str = "") -> float:
     """Refuse a value outside ``bounds``' hard limits, warn outside its typical range.
 
@@ -218,7 +231,8 @@ def check_value(value: float, bounds: Range, location: str, hint: str = "") -> f
             rule = f"at least {bounds.show(bounds.low)} (no gear system has a smaller {bounds.what})"
         else:
             rule = f"at most {bounds.show(bounds.high)} (no gear system has a larger {bounds.what})"
-        raise PlausibilityError(f"must be {rule}; got {bounds.show(value)}{hint}", location)
+        limit = bounds.low if value < bounds.low else bounds.high
+        raise PlausibilityError(f"must be {rule}; got {bounds.show(value, limit)}{hint}", location)
     if not bounds.typical_low <= value <= bounds.typical_high:
         warnings.warn(
             f"{location}: {bounds.what} {bounds.show(value)} is outside the usual {bounds.typical_text()}; "

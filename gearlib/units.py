@@ -141,6 +141,11 @@ def excerpt(value, limit: int = EXCERPT_LENGTH) -> str:
     return text if len(text) <= limit else text[: limit - 1] + "…"
 
 
+def _article(noun: str) -> str:
+    """"an" before a vowel sound ("an angle"), "a" otherwise."""
+    return "an" if noun[:1].lower() in "aeio" else "a"
+
+
 def is_real_number(value) -> bool:
     """Whether ``value`` is a real number (int, float, numpy scalar, Fraction, Decimal), not a bool."""
     if isinstance(value, (bool, np.bool_)):
@@ -273,7 +278,7 @@ def parse_value(value, quantity: Quantity, unit_system: str) -> ParsedValue:
         unit = unit * ureg.revolution  # a frequency of rotation: revolutions per unit time
     if unit.dimensionality != quantity.dimensionality:
         raise UnitError(
-            f"expected a {quantity.name}; got {excerpt(value)}, and {f'{unit:~}' or 'dimensionless'} is not a unit of {quantity.name}"
+            f"expected {_article(quantity.name)} {quantity.name}; got {excerpt(value)}, and {f'{unit:~}' or 'dimensionless'} is not a unit of {quantity.name}"
         )
     si = float(ureg.Quantity(magnitude, unit).to(quantity.si_unit).magnitude)
     if not math.isfinite(si):

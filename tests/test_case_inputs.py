@@ -474,3 +474,28 @@ def test_every_output_is_checked_before_any_is_written(tmp_path, capsys):
     assert code == EXIT_BAD_INPUT and "c.toml is a file, not a folder" in err, err
     code, _, err = run(capsys, "run", str(case), "--out", str(case / "sub"))
     assert code == EXIT_BAD_INPUT and "is a file, not a folder" in err, err
+
+
+def test_the_smaller_messages_say_what_they_mean():
+    """Issue 25, the smaller items: a value is printed with the digits that show it breaks its limit ("at most
+    300 m/s; got 300 m/s" was printed for 300.0001); "an angle"; a [modification] section says where a
+    modification belongs; a [sweep] load's warning names the [sweep] value, not [operation]."""
+    from gearlib import plausibility as p
+    from gearlib.units import UnitError, parse_value, ANGLE
+
+    assert p.shown_apart(300.0001, 300.0) == "300.0001" and p.shown_apart(299.99999, 300.0) == "299.99999"
+    assert p.shown_apart(1234.5678) == "1235" and p.shown_apart(0.9999999, 1.0) == "0.9999999"
+    with pytest.raises(p.PlausibilityError, match=r"got 300\.0001 m/s"):
+        p.check_value(300.0001, p.RELATIVE_RANGES["pitch_line_velocity"], "speed")
+    with pytest.raises(UnitError, match="expected an angle"):
+        parse_value("3 kg", ANGLE, "SI")
+    wrong = error_of("[modification]\ntip_relief = 1\n" + BASE)
+    assert wrong.location == "[modification]" and "[pinion.modification] or [gear.modification]" in wrong.message
+    load = BASE + '\n[sweep]\nparameter = "transmitted_load"\nvalues = [1000, 2e4]\nspeed_min = 1000\nspeed_max = 2000\npoints = 3\n'
+    assert any(m.startswith("[sweep] values (transmitted_load = 8.896e+04 SI): Hertz contact stress") for m in warnings_of(load))
+
+
+def test_a_contact_ratio_below_one_by_a_hair_says_so():
+    from gearlib.geometry import _below_one
+
+    assert _below_one(0.95634) == "0.9563" and _below_one(0.99999994) == "0.9999999" and float(_below_one(1 - 1e-15)) < 1
