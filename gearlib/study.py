@@ -22,7 +22,7 @@ from dataclasses import dataclass, field
 import numpy as np
 import pandas as pd
 
-from .dynamics import RETRY_SETTLING_PERIODS, ConvergenceWarning, GearSystem, _one_blas_thread, linear_steady_states, steady_state
+from .dynamics import RETRY_SETTLING_PERIODS, ConvergenceWarning, GearSystem, WorkCapError, _one_blas_thread, linear_steady_states, steady_state
 from .dynamics.periodic import _substep_steady_state
 from .dynamics.contact import X
 from .dynamics.system import _scale, _static_state
@@ -936,7 +936,9 @@ SOLUTION_SEARCH_SPAN = (0.5, 2.0)
 SOLUTION_SEARCH_POINTS = 20
 """Speeds of each of those sweeps (2.6-5 % of the speed apart; a continuation step that fails is
 retried in smaller steps, so on the report's system 16, 25 and 40 points find the same solutions
-at 4800-7200 rpm). [-]"""
+at 4800-7200 rpm).  Not fewer: where both ends are in contact, a sweep takes the linear solution at
+each, and with two points the run down from 2x the speed would not pass through the resonance where
+its branch separates (on nasa-baseline at 5959 rpm it then missed the upper solution, 4.61). [-]"""
 
 
 def solutions_at(system: GearSystem, speed_rpm: float, *, from_static=None, **solver_options) -> Solutions:
@@ -989,7 +991,7 @@ def solutions_at(system: GearSystem, speed_rpm: float, *, from_static=None, **so
         if reached.attracting and all(abs(reached.dynamic_factor - r.dynamic_factor) > COEXISTENCE_TOLERANCE * max(reached.dynamic_factor, r.dynamic_factor)
                                     for r in found):
             found.append(reached)
-            others.append((reached, f"sweeping {name} from {begin:.4g} rpm"))
+            others.append((reached, f"sweeping {name} from {begin:.0f} rpm" if begin >= 100 else f"sweeping {name} from {begin:.3g} rpm"))
     critical = float(np.max(system.modal().critical_speeds))
     seeded = speed_rpm >= SEARCH_DOMAIN[0] * critical  # below, no resonance of the mesh mode to hold another branch (as a sweep)
     for response, name in _seeded_solutions(system, float(speed_rpm), [r for r in found if r.periodic], solver_options) if seeded else ():
@@ -1555,9 +1557,10 @@ arrives with at a speed does not depend on the grid. [-]"""
 def _carried(system, last, rpm: float, solver_options):
     """A recorded attractor ``last`` carried to ``rpm`` through the lattice ``CARRY_SPACING**k``: ``(response, chain)``.
 
-    At each lattice speed between the two the gears settle from the motion at the one before (the
-    period-1 orbit from its state where that is stable, :func:`_attractor` otherwise); ``chain`` is the
-    motion at the last lattice speed, ``response`` the one at ``rpm`` reached from it.
+    At each lattice speed between the two the motion goes on from the one before (:func:`_carried_on`:
+    onto the stable period-1 orbit near its state, or :data:`CARRY_PERIODS` mesh periods further along);
+    at ``rpm`` the gears settle from there (:func:`_settled_on`).  ``chain`` is the motion at the last
+    lattice speed, ``response`` the one at ``rpm`` reached from it.
     """
     low, high = sorted((last.speed_rpm, rpm))
     first, end = math.floor(math.log(low) / math.log(CARRY_SPACING)) + 1, math.ceil(math.log(high) / math.log(CARRY_SPACING)) - 1
@@ -1567,8 +1570,36 @@ def _carried(system, last, rpm: float, solver_options):
         lattice = lattice[::-1]
     chain = last
     for speed in lattice:
-        chain = _settled_on(system, chain, float(speed), solver_options)
+        chain = _carried_on(system, chain, float(speed), solver_options)
     return _settled_on(system, chain, rpm, solver_options), chain
+
+
+CARRY_PERIODS = 50
+"""Mesh periods a carried motion is advanced at each lattice speed (:func:`_carried_on`): a run through a band
+of non-periodic motion at 1 % of speed in 50 mesh periods.  (A full attractor search at every lattice speed
+cost seconds a reported speed at light damping.) [-]"""
+
+
+def _carried_on(system, before, speed: float, solver_options):
+    """The motion ``before`` (a recorded attractor, or the motion carried so far) carried on to the lattice speed ``speed``.
+
+    The stable period-1 orbit from its state where Newton finds one; otherwise the state advanced
+    :data:`CARRY_PERIODS` mesh periods at ``speed``: a light record of the motion (``response_type``
+    "not periodic", its state at ``speed``; its other fields are ``before``'s), from which the next
+    speed goes on.  Where that advance would pass the work cap (a very low speed), the full search
+    (:func:`_settled_on`).
+    """
+    from .dynamics.periodic import settled_states
+    from .dynamics.response import NOT_PERIODIC
+
+    response = steady_state(system, speed, initial_state=before.initial_state, **solver_options)
+    if response.periodic:
+        return response
+    try:
+        (state,) = settled_states(system, speed, [before.initial_state], CARRY_PERIODS)
+    except WorkCapError:
+        return _settled_on(system, before, speed, solver_options)
+    return dataclasses.replace(before, speed_rpm=speed, initial_state=state, response_type=NOT_PERIODIC, converged=False, stable=False)
 
 
 def _settled_on(system, before, rpm: float, solver_options):

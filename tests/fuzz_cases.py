@@ -1089,11 +1089,101 @@ def path_cases(rng: random.Random) -> list[FuzzCase]:
         ("init-into-directory", nasa, ("init", "nasa-baseline", "{dir}"), "either", None),
         ("init-missing-folder", nasa, ("init", "nasa-baseline", "/no/such/dir/x.toml"), "error", None),
         ("init-new-file", nasa, ("init", "nasa-baseline", "{dir}/new-{n}.toml"), "result", None),
+        # issue 25: names longer than the file system allows, and a file where a folder must be
+        ("out-name-too-long", sweep, ("run", "{case}", "--json", "--out", "{dir}/" + "o" * 300), "error", r"name is \d+ bytes"),
+        ("init-name-too-long", nasa, ("init", "nasa-baseline", "{dir}/" + "x" * 300 + ".toml"), "error", r"name is \d+ bytes"),
+        ("init-under-a-file", nasa, ("init", "nasa-baseline", "{case}/x.toml"), "error", r"is a file, not a folder"),
     ]
     return [
         FuzzCase(f"paths-{name}", "paths", expect, text, "gearlib " + " ".join(args), None, mention=mention, args=args)
         for name, text, args, expect, mention in items
     ]
+
+
+def _modified(base: str, which: str, table: dict) -> dict:
+    """A base case with ``[<which>.modification]`` set to ``table``."""
+    data = bases()[base]
+    data[which] = {**data[which], "modification": table}
+    return data
+
+
+def modification_cases(rng: random.Random) -> list[FuzzCase]:
+    """Issue 25: profile modifications -- measured tables of every size and unit, sums of the parts, reliefs of
+    zero length, material added beyond the backlash.  The report's pinion (nasa-baseline, a US file) has its active
+    profile at roll angles 12.39-29.32 deg, half a tooth 1.06 mm thick at the tip; metric-shifted is an SI file."""
+    cases = []
+    for points in (2, 3, 10, 50):
+        roll = [12.5 + 16.5 * k / (points - 1) for k in range(points)]
+        for unit, scale, expect in (("um", 1.0, "result"), ("mm", 1e-3, "result"), ("in", 1 / 25400, "result")):
+            values = [f"{rng.uniform(0.0, 10.0) * scale:.6g} {unit}" for _ in roll]
+            cases.append(_case(f"modification-table-{points}-{unit}", "modifications", expect,
+                               _modified("nasa-baseline", "pinion", {"deviation_roll_angle": roll, "deviation": values}),
+                               f"a measured table of {points} points in {unit}, 0-10 um", "nasa-baseline"))
+        bare = [round(rng.uniform(1.0, 20.0), 1) for _ in roll]  # meant as um, read as inches
+        cases.append(_case(f"modification-table-{points}-bare-us", "modifications", "error",
+                           _modified("nasa-baseline", "pinion", {"deviation_roll_angle": roll, "deviation": bare}),
+                           f"a bare table of {points} points in a US file (inches)", "nasa-baseline", mention=r"half the tooth.*did you mean", core=points == 3))
+    metric_roll = ["77 mm", "80 mm", "84 mm"]
+    cases.append(_case("modification-table-bare-si", "modifications", "error",
+                       _modified("metric-shifted", "pinion", {"deviation_diameter": metric_roll, "deviation": [0, 5, 10]}),
+                       "a bare table in an SI file (metres)", "metric-shifted", mention=r"half the tooth.*did you mean", core=True))
+    cases.append(_case("modification-table-30-mm", "modifications", "error",
+                       _modified("nasa-baseline", "pinion", {"deviation_roll_angle": [14, 20, 25, 29], "deviation": ["0 mm", "30 mm", "0 mm", "0 mm"]}),
+                       "a 30 mm table entry", "nasa-baseline", mention=r"half the tooth", core=True))
+    sums = [
+        ({"tip_relief": "0.6 mm", "tip_relief_start": 20, "slope_error": "0.7 mm"}, "error", "tip relief and slope error, each within half the tip, together not"),
+        ({"tip_relief": "30 um", "tip_relief_start": 20, "slope_error": "30 um", "deviation_roll_angle": [12.5, 29], "deviation": ["30 um", "30 um"]},
+         "result", "three parts summing to 90 um, within the tip's 1.06 mm"),
+        ({"slope_error": 0.05}, "error", "a bare slope error of 0.05 in"),
+        ({"tip_relief": "20 um", "tip_relief_start": 24, "root_relief": "15 um", "root_relief_start": 15, "slope_error": "-5 um"}, "result",
+         "tip and root relief with a negative slope error"),
+    ]
+    for i, (table, expect, why) in enumerate(sums):
+        cases.append(_case(f"modification-sum-{i}", "modifications", expect, _modified("nasa-baseline", "pinion", table), why, "nasa-baseline",
+                           mention=r"half the tooth" if expect == "error" else None, core=True))
+    cases.append(_case("modification-zero-length", "modifications", "error",
+                       _modified("nasa-baseline", "pinion", {"tip_relief": 0.001, "tip_relief_start_length": 0}), "a relief of zero length",
+                       "nasa-baseline", mention=r"length", core=True))
+    cases.append(_case("modification-added-beyond-backlash", "modifications", "error",
+                       _modified("nasa-baseline", "pinion", {"deviation_roll_angle": [14, 20, 25, 29], "deviation": ["0 um", "-300 um", "0 um", "0 um"]}),
+                       "300 um of material added on a 102 um backlash", "nasa-baseline", mention=r"backlash", core=True))
+    cases.append(_case("modification-added-within-backlash", "modifications", "result",
+                       _modified("nasa-baseline", "gear", {"deviation_roll_angle": [14, 29], "deviation": ["0 um", "-20 um"]}),
+                       "20 um of material added on a 102 um backlash", "nasa-baseline"))
+    return cases
+
+
+def damping_cases(rng: random.Random) -> list[FuzzCase]:
+    """Issue 25: mesh damping from 0 up.  Below 0.01 a warning must say what the dynamic factors mean; the run must
+    end cleanly (a motion that does not settle is said so, never a headline number from an unstable solution)."""
+    cases = []
+    fast = with_value(bases()["nasa-baseline"], "operation.speed", 3000)  # (at 1000 rpm an undamped run takes 5 s: test_case_inputs)
+    for ratio in (0.0, 1e-9, 1e-6, 1e-3, 0.005):
+        data = with_value(fast, "damping.mesh_ratio", ratio)
+        cases.append(_case(f"damping-mesh-{ratio:g}", "damping", "warn", data, f"mesh damping ratio {ratio:g}", "nasa-baseline",
+                           mention=r"lightly damped", core=ratio in (0.0, 1e-6)))
+    for ratio in (0.01, 0.03, 0.17):
+        data = with_value(fast, "damping.mesh_ratio", ratio)
+        cases.append(_case(f"damping-mesh-{ratio:g}", "damping", "result", data, f"mesh damping ratio {ratio:g}", "nasa-baseline"))
+    return cases  # (a [sweep] of mesh_damping_ratio from 0 warns too, test_case_inputs; its sweeps take 10 s, past this test's limit)
+
+
+def limit_cases(rng: random.Random) -> list[FuzzCase]:
+    """Issue 25: the smallest documented speeds, and contact ratios near the model's limits (1 and 3)."""
+    cases = []
+    for speed in (1, 2, 5):
+        data = with_value(bases()["nasa-baseline"], "operation.speed", speed)
+        cases.append(_case(f"limits-speed-{speed}", "limits", "warn", data, f"{speed} rpm (documented minimum 1 rpm; usual from 10)",
+                           "nasa-baseline", mention=r"speed", core=speed == 1))
+    nasa = bases()["nasa-baseline"]
+    for addendum, dedendum, expect, why in ((1.4, 1.65, "result", "a contact ratio of 2.4"), (1.0, 1.25, "result", "the report's 1.6"),
+                                            (0.45, 1.25, "error", "a contact ratio below 1")):
+        data = nasa
+        for side in ("pinion", "gear"):
+            data = with_value(with_value(data, f"{side}.addendum", addendum), f"{side}.dedendum", dedendum)
+        cases.append(_case(f"limits-contact-ratio-{addendum}", "limits", expect, data, why, "nasa-baseline",
+                           mention=r"contact_ratio" if expect == "error" else None))
+    return cases
 
 
 CLASSES = {
@@ -1116,6 +1206,9 @@ CLASSES = {
     "published": published_cases,
     "realistic": realistic_cases,
     "paths": path_cases,
+    "modifications": modification_cases,
+    "damping": damping_cases,
+    "limits": limit_cases,
 }
 """Generator of each case class (a generator may tag its cases more finely, e.g. "helix" and "internal")."""
 

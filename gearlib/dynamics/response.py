@@ -168,8 +168,8 @@ class DynamicResponse:
         if self.response_type == NOT_PERIODIC:
             kind = f"not periodic: envelope of {self.period_multiple} recorded mesh periods{lost}"
         elif self.response_type == NOT_SETTLED:
-            return (f"not settled: no attractor found in {self.period_multiple} mesh periods{lost} (a lightly damped mesh settles "
-                    f"slowly, if at all); no stable motion, and the dynamic factor {self.dynamic_factor:.4g} is the unstable period-1 orbit's")
+            return (f"not settled: no attractor found in {self.period_multiple} mesh periods{lost} (a lightly damped mesh settles slowly, if at all); no stable motion, and the "
+                    f"dynamic factor {self.dynamic_factor:.4g} is the unstable period-1 orbit's")
         elif self.response_type == UNBOUNDED:
             return (f"unbounded: the motion kept growing over {self.period_multiple} recorded mesh periods{lost}; "
                     f"no attractor (the model's linear tooth spring lets a rattle across the backlash grow without limit)")
