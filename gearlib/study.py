@@ -25,6 +25,7 @@ import pandas as pd
 from .dynamics import RETRY_SETTLING_PERIODS, ConvergenceWarning, GearSystem, WorkCapError, _one_blas_thread, linear_steady_states, steady_state
 from .dynamics.periodic import _substep_steady_state
 from .dynamics.contact import X
+from .dynamics.response import NOT_SETTLED
 from .dynamics.system import _scale, _static_state
 
 PARAMETERS = (
@@ -1488,7 +1489,6 @@ def _attractor(system, orbit, before, solver_options, start=None):
     nearly undamped mesh), the orbit, ``response_type`` ``"not settled"``.
     """
     from .dynamics.attractor import AttractorWorkCapError, attractor_response
-    from .dynamics.response import NOT_SETTLED
 
     if start is None:
         start = orbit.initial_state if before is None or orbit.converged else before.initial_state
@@ -1517,6 +1517,10 @@ def _attractor_followed(system, trail: list, rpm: float, step, solver_options, a
     the last lattice speed before ``rpm``, from which the next speed goes on.
     Without ``attractors`` (a quick first picture, from an unstable
     period-1 orbit) the period-1 orbit at ``rpm`` is solved, stable or not.
+    After a motion that did not settle (``response_type`` "not settled", a
+    nearly undamped mesh) no new search is made: the motion is "not
+    settled" here too unless Newton finds a stable orbit from its state
+    (each search to the work cap took a quarter of a second).
     """
     jumped = False
     for _ in range(MAX_JUMPS):
@@ -1544,6 +1548,11 @@ def _attractor_followed(system, trail: list, rpm: float, step, solver_options, a
     if not attractors:  # a quick first picture: the period-1 orbit from the unstable one, no attractor searched
         response = steady_state(system, rpm, initial_state=trail[-1].initial_state, **solver_options)
         return response, [response], None, False
+    if trail[-1].response_type == NOT_SETTLED:  # no search settled at the speed before: none is made again unless Newton
+        response = steady_state(system, rpm, initial_state=trail[-1].initial_state, **solver_options)  # finds a stable orbit
+        if not response.periodic:
+            response = dataclasses.replace(response, response_type=NOT_SETTLED, period_multiple=trail[-1].period_multiple)
+        return response, [response], None, True
     response = _settled_on(system, trail[-1], rpm, solver_options)
     return response, [_chain_of(response) or response], None, True
 
