@@ -38,7 +38,6 @@ from __future__ import annotations
 
 import difflib
 import functools
-import importlib.resources
 import os
 import stat
 import tomllib
@@ -49,6 +48,7 @@ from pathlib import Path
 import numpy as np
 
 from . import units as u
+from .casefiles import CaseError, preset_names, preset_text  # noqa: F401 (public here too)
 from .geometry import GearInputError, GearPair, SpurGear
 from .modification import MeasuredDeviation, ProfileModification, Relief, check_added_material, check_against_pair
 from .plausibility import PlausibilityWarning
@@ -231,14 +231,6 @@ TOP_LEVEL_KEYS = ("units", "title", "description")
 
 # Case-file key -> SpurGear field (where the names differ).
 _GEAR_FIELD = {"addendum": "addendum_coefficient", "dedendum": "dedendum_coefficient"}
-
-
-class CaseError(ValueError):
-    """Bad case file: names the file, the key and what is wrong."""
-
-    def __init__(self, source: str, location: str, message: str):
-        self.source, self.location, self.message = source, location, message
-        super().__init__(f"{source}: {location}: {message}" if location else f"{source}: {message}")
 
 
 @dataclass(frozen=True)
@@ -1085,23 +1077,6 @@ def _bare_depth_hint(key: str, raw: dict, unit_system: str, build) -> str:
         shown = f"[{shown}]" if isinstance(given, list) else shown
         return f"; a bare number in {'an' if unit_system == 'SI' else 'a'} {unit_system} file is in {bare}: did you mean {key} = {shown}?"
     return ""
-
-
-def _preset_folder():
-    return importlib.resources.files("gearlib").joinpath("presets")
-
-
-def preset_names() -> list[str]:
-    """Names of the presets shipped with gearlib."""
-    folder = _preset_folder()
-    return sorted(p.name[:-5] for p in folder.iterdir() if p.name.endswith(".toml"))
-
-
-def preset_text(name: str) -> str:
-    """TOML text of a shipped preset."""
-    if name not in preset_names():
-        raise CaseError(name, "", f"no such preset; presets: {', '.join(preset_names())}")
-    return _preset_folder().joinpath(f"{name}.toml").read_text(encoding="utf-8")
 
 
 MAX_CASE_FILE_BYTES = 1_000_000

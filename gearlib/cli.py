@@ -27,13 +27,15 @@ import warnings
 from pathlib import Path
 
 from . import __version__
-from .case import CaseError, format_summary, load_case, loads_case, preset_names, preset_text
+from .casefiles import CaseError, preset_names, preset_text, preset_title  # (light: each command imports what it needs)
 
 EXIT_BAD_INPUT = 2
 EXIT_INTERNAL_ERROR = 70  # EX_SOFTWARE of sysexits.h
 
 
 def _run(args) -> int:
+    from .case import load_case
+
     folder = _output_folder(args.out) if args.out is not None else None
     case = load_case(args.case)
     try:
@@ -56,6 +58,8 @@ def _work_cap_message(case, exc) -> str:
 
 
 def _run_case(case, args, folder) -> int:
+    from .case import format_summary
+
     if folder is not None and not case.sweep:
         raise CaseError(case.source, "[sweep]", "--out writes the sweep, but the case has no [sweep] section")
     if folder is not None:  # every output checked before any work is done or anything is written
@@ -196,7 +200,7 @@ def _presets(args) -> int:
     names = preset_names()
     width = max(len(name) for name in names) + 2
     for name in names:
-        title = loads_case(preset_text(name), name).title
+        title = preset_title(name)
         print(f"{name:{width}s}{title}")
     return 0
 

@@ -422,7 +422,7 @@ def test_the_lowest_documented_speed_runs_and_a_work_cap_is_said_in_the_case_s_w
     def capped(*args, **kwargs):  # a solver's work cap, as steady_state raises it
         raise dynamics.WorkCapError(1.0, 40, "at 1 rpm the shooting solve gave up ...: lower max_iterations (60) or the substeps")
 
-    monkeypatch.setattr("gearlib.cli.format_summary", capped)
+    monkeypatch.setattr("gearlib.case.format_summary", capped)
     code, _, err = run(capsys, "run", str(case))
     assert code == EXIT_BAD_INPUT and "the solver stopped at its work limit" in err and "[damping] mesh_ratio = 0.1" in err, err
     assert "max_iterations" not in err and len(err.strip().splitlines()) == 1

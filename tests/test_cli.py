@@ -388,3 +388,18 @@ def test_json_ratings_object(capsys):
 def test_accuracy_errors(extra, location, words, tmp_path, capsys):
     code, _, err = run(capsys, "run", str(write(tmp_path, GOOD + extra)))
     assert code == EXIT_BAD_INPUT and location in err and words in err, err
+
+
+def test_presets_and_help_start_without_the_numerical_core():
+    """Issue 26 (its command-line part): `gearlib presets` and `gearlib --help` import no numpy, scipy, matplotlib,
+    pandas, numba or pint; each command imports what it needs when it runs (gearlib.casefiles holds what they
+    share).  Measured on this machine: presets 0.053 s and --help 0.050 s against 0.094 s for `import numpy`."""
+    import subprocess
+    import sys
+
+    heavy = "numpy scipy matplotlib pandas numba pint".split()
+    for args in (["presets"], ["--help"]):
+        code = (f"import sys\nfrom gearlib.cli import main\ntry:\n    main({args!r})\nexcept SystemExit:\n    pass\n"
+                f"print(sorted({{m.split('.')[0] for m in sys.modules}} & {set(heavy)!r}))")
+        out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True).stdout.strip().splitlines()[-1]
+        assert out == "[]", f"gearlib {' '.join(args)} imported {out}"
