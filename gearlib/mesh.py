@@ -46,13 +46,15 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 
 import numpy as np
-import pandas as pd
 
+from ._lazy import LazyModule
 from ._checks import require
 from .geometry import GearInputError, GearPair
 from .plausibility import shown_apart
 from .modification import ProfileModification, deviation_curve, pair_separation
 from .stiffness import FILLET_ANGLE_DEG, ToothModel, pair_compliance
+
+pd = LazyModule("pandas")  # tables only: pandas is imported where one is made
 
 DEFAULT_POSITIONS = 121
 """Contact positions per mesh cycle, as in the report (§III.3.1). [-]"""

@@ -20,13 +20,15 @@ import warnings
 from dataclasses import dataclass, field
 
 import numpy as np
-import pandas as pd
 
+from ._lazy import LazyModule
 from .dynamics import RETRY_SETTLING_PERIODS, ConvergenceWarning, GearSystem, WorkCapError, _one_blas_thread, linear_steady_states, steady_state
 from .dynamics.periodic import _substep_steady_state
 from .dynamics.contact import X
 from .dynamics.response import NOT_SETTLED
 from .dynamics.system import _scale, _static_state
+
+pd = LazyModule("pandas")  # tables only: pandas is imported where one is made
 
 PARAMETERS = (
     "transmitted_load",
