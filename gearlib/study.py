@@ -22,11 +22,10 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from ._lazy import LazyModule
-from .dynamics import RETRY_SETTLING_PERIODS, ConvergenceWarning, GearSystem, WorkCapError, _one_blas_thread, linear_steady_states, steady_state
-from .dynamics.periodic import _substep_steady_state
+from .dynamics import (RETRY_SETTLING_PERIODS, ConvergenceWarning, GearSystem, WorkCapError, linear_steady_states, one_blas_thread,
+                       state_scales, static_state, steady_state, substep_steady_state)
 from .dynamics.contact import X
 from .dynamics.response import NOT_SETTLED
-from .dynamics.system import _scale, _static_state
 
 pd = LazyModule("pandas")  # tables only: pandas is imported where one is made
 
@@ -647,7 +646,7 @@ def unstable_parts(system: GearSystem, sweep: SweepResult, **solver_options) -> 
     parts, spans = [], []
     low, high = float(sweep.speed_rpm.min()), float(sweep.speed_rpm.max())
     grid_step = float(np.diff(np.sort(sweep.speed_rpm)).max()) if sweep.speed_rpm.size > 1 else 0.0
-    with warnings.catch_warnings(), _one_blas_thread():
+    with warnings.catch_warnings(), one_blas_thread():
         warnings.simplefilter("ignore", ConvergenceWarning)
         for jump in sweep.jumps:
             last = jump.bracket_rpm[0]
@@ -745,7 +744,7 @@ def _stages(system, speeds, direction, progress, label, solver_options):
             reversible = {name: _reversible(by_index[name], branches[name].continued, orders[name]) for name in ("up", "down")}
             runs = [_covering(by_index["up"][i], by_index["down"][i], reversible["up"][i], reversible["down"][i]) for i in range(speeds.size)]
             try:
-                with warnings.catch_warnings(), _one_blas_thread():
+                with warnings.catch_warnings(), one_blas_thread():
                     warnings.simplefilter("ignore", ConvergenceWarning)
                     seeded = _seeded_branches(system, speeds, runs, solver_options, lattice_linear)
             except ValueError as exc:
@@ -795,7 +794,7 @@ def _branch(system, speeds, order, linear, solver_options, label, bar, first=Non
     responses, continued = [], []
     trail, step = [], None  # the branch's last orbits (continuation steps included) and its step size [rpm]
     try:
-        with warnings.catch_warnings(), _one_blas_thread():
+        with warnings.catch_warnings(), one_blas_thread():
             warnings.simplefilter("ignore", ConvergenceWarning)  # reported in the result instead
             for k, i in enumerate(order):
                 rpm = speeds[i]
@@ -1024,7 +1023,7 @@ def _seeded_solutions(system, rpm: float, reached: list, solver_options) -> list
 
     known, new = list(reached), []
     seeds = seed_states(system, rpm)
-    with warnings.catch_warnings(), _one_blas_thread():
+    with warnings.catch_warnings(), one_blas_thread():
         warnings.simplefilter("ignore", ConvergenceWarning)
         orbits = [r for r in known if _on_period_1(r)]
         screened = settled_states(system, rpm, [state for state, _ in seeds], SEED_SCREEN_PERIODS,
@@ -1120,7 +1119,7 @@ def _rounded(system, orbit):
     the start of a landing, which after a chaotic transient can hang on the last digits of a solved orbit."""
     from .dynamics.attractor import STEP_OFF_QUANTUM
 
-    quantum = STEP_OFF_QUANTUM * _scale(system, orbit.speed_rpm)
+    quantum = STEP_OFF_QUANTUM * state_scales(system, orbit.speed_rpm)
     state = orbit.initial_state.copy()
     state[:6] = np.round(state[:6] / quantum) * quantum
     return dataclasses.replace(orbit, initial_state=state)
@@ -1145,7 +1144,7 @@ jump to another orbit misses by about the orbit's own size.  The step aims at a 
 
 def _amplitude(system, response) -> float:
     """Size of ``response``'s orbit: the largest entry of its state at the start of a mesh period, in the state's convergence scales. [-]"""
-    return float(np.max(np.abs(response.initial_state[:6]) / _scale(system, response.speed_rpm)))
+    return float(np.max(np.abs(response.initial_state[:6]) / state_scales(system, response.speed_rpm)))
 
 
 def _allowed_miss(system, orbit) -> float:
@@ -1346,7 +1345,7 @@ def seed_states(system: GearSystem, speed_rpm: float) -> list:
     found no branch that these miss on the presets at mesh damping ratios
     0.02, 0.05 and 0.1.)
     """
-    static = _static_state(system)
+    static = static_state(system)
     x_static = static[X]
     states = []
     for amplitude in SEED_AMPLITUDES:
@@ -1388,7 +1387,7 @@ def seed_speeds(system: GearSystem, speed_min: float, speed_max: float) -> np.nd
 
 
 def _state_distance(system, a: np.ndarray, b: np.ndarray, rpm: float) -> float:
-    return float(np.max(np.abs(a[:6] - b[:6]) / _scale(system, rpm)))
+    return float(np.max(np.abs(a[:6] - b[:6]) / state_scales(system, rpm)))
 
 
 def _reversible(responses: list, continued, order) -> np.ndarray:
@@ -1742,7 +1741,7 @@ def _solved(system, rpm, start, linear_tried, solver_options):
     """:func:`gearlib.dynamics.steady_state` at ``rpm`` from ``start`` (None: the static state); from the static
     state without its linear solve when ``linear_tried`` (the batched linear solve has found it does not hold)."""
     if start is None and linear_tried:
-        return _substep_steady_state(system, rpm, **solver_options)
+        return substep_steady_state(system, rpm, **solver_options)
     return steady_state(system, rpm, initial_state=start, **solver_options)
 
 

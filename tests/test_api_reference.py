@@ -126,3 +126,23 @@ def test_no_object_is_described_twice(api_page):
     for i in api_page.ids:
         (repeated if i in seen else seen).add(i)
     assert not repeated, f"ids repeated on {DOCNAME}.html: {sorted(repeated)}"
+
+
+def test_no_module_outside_a_package_imports_its_private_names():
+    """Issue 26: what one room uses of another is public and documented.  No gearlib module outside
+    gearlib.dynamics imports a private name (a leading underscore) from it; the numerical core never imports
+    the presentation layer (plotting, widgets)."""
+    import ast
+    from pathlib import Path
+
+    root = Path(__file__).resolve().parents[1] / "gearlib"
+    offences = []
+    for path in sorted(root.glob("*.py")):
+        for node in ast.walk(ast.parse(path.read_text(encoding="utf-8"))):
+            if isinstance(node, ast.ImportFrom) and node.module and node.module.split(".")[0] == "dynamics" and node.level == 1:
+                offences += [f"{path.name}: from .{node.module} import {a.name}" for a in node.names if a.name.startswith("_")]
+    assert not offences, offences
+    core = ["geometry", "stiffness", "mesh", "modification", "lubrication", "shafts", "modal", "study", "ratings", "quiet"]
+    for name in core:
+        text = (root / f"{name}.py").read_text(encoding="utf-8")
+        assert "from .plotting" not in text and "from .widgets" not in text, name

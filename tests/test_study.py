@@ -104,7 +104,7 @@ def test_interrupted_sweep_returns_what_is_done(system, monkeypatch):
 
     # both ways a sweep solves a speed: steady_state, and the substep solve where the batched linear one did not hold
     monkeypatch.setattr(study, "steady_state", interrupting(study.steady_state))
-    monkeypatch.setattr(study, "_substep_steady_state", interrupting(study._substep_steady_state))
+    monkeypatch.setattr(study, "substep_steady_state", interrupting(study.substep_steady_state))
     # every speed through steady_state (not the batched linear solve), so the 4th call interrupts
     monkeypatch.setattr(study, "linear_steady_states", lambda system, speeds, substeps=None: [None] * len(speeds))
     result = speed_sweep(system, np.linspace(1000, 5000, 10))
@@ -288,7 +288,7 @@ def test_the_second_branch_takes_the_first_only_where_it_follows_it(system, two_
         return counted
 
     monkeypatch.setattr(study_module, "steady_state", counting(study_module.steady_state))
-    monkeypatch.setattr(study_module, "_substep_steady_state", counting(study_module._substep_steady_state))
+    monkeypatch.setattr(study_module, "substep_steady_state", counting(study_module.substep_steady_state))
 
     def solved(direction):
         solves.clear()

@@ -194,10 +194,10 @@ MAX_PERIOD_MULTIPLE = 8
 # The submodules, after the settings (they import this package).
 from .contact import BACK_SIDE, CONTACT, SEPARATED, X  # noqa: E402
 from .system import (GearSystem, MeshStiffnessCurve, equivalent_mass, friction_factors, mesh_damping, pair_friction_factors,  # noqa: E402
-                     shaft_damping)
+                     shaft_damping, state_scales, static_state)
 from .response import DynamicResponse  # noqa: E402
-from .propagation import WorkCapError, _one_blas_thread, linear_steady_states  # noqa: E402
-from .periodic import ConvergenceWarning, _solve_or_least_squares, steady_state  # noqa: E402
+from .propagation import WorkCapError, _one_blas_thread, linear_steady_states, one_blas_thread  # noqa: E402
+from .periodic import ConvergenceWarning, _solve_or_least_squares, steady_state, substep_steady_state  # noqa: E402
 from .reference import ReferenceMotion, reference_motion, reference_response  # noqa: E402
 from .attractor import (BifurcationDiagram, attractor_response, bifurcation_diagram, bifurcation_type, loaded_pairs,  # noqa: E402
                         periodic_orbit)
@@ -238,6 +238,11 @@ __all__ = [
     "linear_steady_states",
     "DynamicResponse",
     "steady_state",
+    "substep_steady_state",
+    "static_state",
+    "state_scales",
+    "one_blas_thread",
+    "WorkCapError",
     "reference_response",
     "ReferenceMotion",
     "reference_motion",

@@ -106,14 +106,18 @@ def steady_state(
     return _steady_state(system, speed_rpm, method, substeps, tolerance, max_iterations, initial_state, settling_periods, linear_first=True)
 
 
-def _substep_steady_state(system: GearSystem, speed_rpm: float, **options) -> DynamicResponse:
+def substep_steady_state(system: GearSystem, speed_rpm: float, **options) -> DynamicResponse:
     """:func:`steady_state` (same ``options``) where the batched linear solve
-    (:func:`gearlib.dynamics.propagation.linear_steady_states`) has already
-    found, at this speed, that the teeth leave their static contact modes:
-    straight to the substep solve, without trying the linear solve again."""
+    (:func:`gearlib.dynamics.linear_steady_states`) has already found, at
+    this speed, that the teeth leave their static contact modes: straight to
+    the substep solve, without trying the linear solve again (a sweep's
+    shortcut; the result is :func:`steady_state`'s)."""
     arguments = inspect.signature(steady_state).bind(system, speed_rpm, **options)
     arguments.apply_defaults()  # steady_state's own defaults
     return _steady_state(**arguments.arguments, linear_first=False)
+
+
+_substep_steady_state = substep_steady_state  # (the name the dynamics package's own modules use)
 
 
 def _steady_state(system, speed_rpm, method, substeps, tolerance, max_iterations, initial_state, settling_periods,

@@ -494,7 +494,7 @@ _BLAS_LIMITER = None  # the threadpoolctl limiter they share
 
 
 @contextmanager
-def _one_blas_thread():
+def one_blas_thread():
     """A context that holds BLAS to one thread around gearlib's own small-matrix numerics.
 
     The solver's matrices are 7 x 7: a multithreaded BLAS only adds thread
@@ -525,3 +525,6 @@ def _one_blas_thread():
             if _BLAS_HOLDERS == 0:
                 _BLAS_LIMITER.restore_original_limits()
                 _BLAS_LIMITER = None
+
+
+_one_blas_thread = one_blas_thread  # (the name the dynamics package's own modules use)

@@ -703,14 +703,17 @@ def _kept_on(system: GearSystem, name: str, compute):
 _NOT_COMPUTED = object()
 
 
-def _static_state(system: GearSystem) -> np.ndarray:
-    """Equilibrium under the mean loads: the average stiffness and the mean friction.
+def static_state(system: GearSystem) -> np.ndarray:
+    """Equilibrium under the mean loads, ``[y, y', 1]`` (7 values) [m, m/s, -]: the average stiffness and the mean friction.
 
     Starting a transient here leaves the lightly damped shaft modes nearly
     at rest, since the friction torques' mean is already balanced.  (Computed
     once per system; a copy is returned.)
     """
     return _kept_on(system, "_static", _solve_static_state).copy()
+
+
+_static_state = static_state  # (the name the dynamics package's own modules use)
 
 
 def _solve_static_state(system: GearSystem) -> np.ndarray:
@@ -724,12 +727,23 @@ def _solve_static_state(system: GearSystem) -> np.ndarray:
     return np.concatenate([y, np.zeros(3), [1.0]])
 
 
-def _scale(system: GearSystem, speed_rpm: float) -> np.ndarray:
-    """Typical magnitudes of y [m] and y' [m/s] for the convergence tests: the static state's (plus a thousandth
-    of the static deflection), and those times the mesh frequency ``2 pi / T`` [rad/s]."""
+def state_scales(system: GearSystem, speed_rpm: float) -> np.ndarray:
+    """Typical magnitudes of the state's six entries at ``speed_rpm``, the scales of the solver's convergence tests.
+
+    y [m]: the static state's (plus a thousandth of the static deflection); y' [m/s]: those times the mesh
+    frequency ``2 pi / T`` [rad/s].  A distance between two states in these scales (the largest entry of their
+    difference over them) is how :mod:`gearlib.study` tells orbits apart.
+
+    Returns
+    -------
+    ndarray, shape (6,)
+    """
     y0 = _kept_on(system, "_static_magnitudes", lambda s: np.abs(_static_state(s)[:3]) + s.static_deflection() * 1e-3)
     omega = 2 * np.pi / system.mesh_period(speed_rpm)
     return np.concatenate([y0, y0 * omega])
+
+
+_scale = state_scales  # (the name the dynamics package's own modules use)
 
 
 def _load_scale(system: GearSystem) -> float:
