@@ -507,14 +507,18 @@ def _likely_unit_hint(raw, spec: Key, unit_system: str, si: float) -> str:
         except u.UnitError:
             continue
         if bounds.typical_low <= guess <= bounds.typical_high:
-            bare = spec.quantity.bare_unit[unit_system]
-            return f"a bare number in {'an' if unit_system == 'SI' else 'a'} {unit_system} file is in {bare}: did you mean \"{float(raw):g} {unit}\"?"
+            return _bare_number_hint(spec.quantity, unit_system, f'"{float(raw):g} {unit}"')
     return ""
+
+
+def _bare_number_hint(quantity, unit_system: str, meant: str) -> str:
+    """The sentence of a bare-number hint: what a bare number of ``quantity`` is in, and ``meant``, what was probably meant."""
+    return f"a bare number in {'an' if unit_system == 'SI' else 'a'} {unit_system} file is in {quantity.bare_unit[unit_system]}: did you mean {meant}?"
 
 
 def _read_value(raw, spec: Key, location: str, source: str, unit_system: str, given_units: dict | None) -> float:
     """One numeric value: units, then plausibility (errors beyond hard limits, warnings beyond typical)."""
-    from .plausibility import BELOW_TYPICAL_NOTES, KEY_RANGES, PlausibilityError, check_value
+    from .plausibility import KEY_RANGES, PlausibilityError, check_value
 
     try:
         parsed = u.parse_value(raw, spec.quantity, unit_system)
@@ -523,11 +527,8 @@ def _read_value(raw, spec: Key, location: str, source: str, unit_system: str, gi
     if parsed.unit is not None and given_units is not None:
         given_units[location] = (raw, parsed.si, spec.quantity.si_unit)
     if spec.bounds is not None:
-        hint = _likely_unit_hint(raw, spec, unit_system, parsed.si)
-        if not hint and parsed.si < KEY_RANGES[spec.bounds].typical_low:
-            hint = BELOW_TYPICAL_NOTES.get(spec.bounds, "")
         try:
-            check_value(parsed.si, KEY_RANGES[spec.bounds], location, hint)
+            check_value(parsed.si, KEY_RANGES[spec.bounds], location, _likely_unit_hint(raw, spec, unit_system, parsed.si))
         except PlausibilityError as exc:
             raise CaseError(source, location, exc.detail) from None
     return parsed.si
@@ -770,7 +771,7 @@ def _check_mesh_stiffness(case: Case, source: str) -> None:
 
 def _check_sweep_variants(case: Case, source: str) -> None:
     """Every value of a ``[sweep]`` parameter gives a case the study can run (built here, before any sweep)."""
-    from .plausibility import BELOW_TYPICAL_NOTES, KEY_RANGES, PlausibilityError, check_value
+    from .plausibility import KEY_RANGES, PlausibilityError, check_value
     from .study import vary
 
     parameter = case.sweep["parameter"]
@@ -781,7 +782,7 @@ def _check_sweep_variants(case: Case, source: str) -> None:
         where = f"[sweep] values ({parameter} = {value:.4g}{'/in' if parameter == 'diametral_pitch' else ' SI'})"
         try:
             if bounds is not None:
-                check_value(value, KEY_RANGES[bounds], where, BELOW_TYPICAL_NOTES.get(bounds, "") if value < KEY_RANGES[bounds].typical_low else "")
+                check_value(value, KEY_RANGES[bounds], where)
             variant = vary(case, parameter, value)
             try:  # the modifications, on the variant's teeth
                 for which in ("pinion", "gear"):
@@ -1075,7 +1076,7 @@ def _bare_depth_hint(key: str, raw: dict, unit_system: str, build) -> str:
             continue
         shown = ", ".join(f'"{float(v):g} {unit}"' for v in items[:3]) + (", ..." if len(items) > 3 else "")
         shown = f"[{shown}]" if isinstance(given, list) else shown
-        return f"; a bare number in {'an' if unit_system == 'SI' else 'a'} {unit_system} file is in {bare}: did you mean {key} = {shown}?"
+        return "; " + _bare_number_hint(u.LENGTH, unit_system, f"{key} = {shown}")
     return ""
 
 

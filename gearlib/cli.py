@@ -92,16 +92,16 @@ def _output_folder(out: str) -> Path:
     """The ``--out`` folder, checked before any work is done (made by :func:`_made` once its files are checked too)."""
     folder = Path(out)
     where = f"--out {_short(out)}"
-    limit = _name_limit(folder.parent)
-    if len(os.fsencode(folder.name)) > limit:
-        raise CaseError(where, "", f"cannot be made: its name is {len(os.fsencode(folder.name))} bytes, and the file system allows {limit}")
+    too_long = _name_too_long(folder)
+    if too_long:
+        raise CaseError(where, "", f"cannot be made: {too_long}")
     try:
         exists, is_folder = folder.exists(), folder.is_dir()
     except OSError as exc:
         raise CaseError(where, "", f"cannot be made: {exc.strerror or exc}") from None
     if exists and not is_folder:
         raise CaseError(where, "", "is a file, not a folder; --out takes a folder to write the sweep's CSV and PNG into")
-    on_the_way = next((p for p in folder.absolute().parents if p.exists()), None)
+    on_the_way = _nearest_existing(folder.absolute().parent)
     if not exists and on_the_way is not None and not on_the_way.is_dir():
         raise CaseError(where, "", f"cannot be made: {_short(str(on_the_way))} is a file, not a folder")
     if exists and not os.access(folder, os.W_OK | os.X_OK) or not exists and on_the_way is not None and not os.access(on_the_way, os.W_OK | os.X_OK):
@@ -161,14 +161,14 @@ def _check_writable_file(path: Path, folder_to_be_made: bool = False) -> None:
     a folder or other non-file already there, or a folder on the way that is a file or does not exist (unless it is
     ``folder_to_be_made``, checked by :func:`_output_folder`)."""
     where = _short(str(path))
-    limit = _name_limit(path.parent)
-    if len(os.fsencode(path.name)) > limit:
-        raise CaseError(where, "", f"cannot be written: its name is {len(os.fsencode(path.name))} bytes, and the file system allows {limit}")
+    too_long = _name_too_long(path)
+    if too_long:
+        raise CaseError(where, "", f"cannot be written: {too_long}")
     if folder_to_be_made:
         return
     folder = path.absolute().parent
     if not _is_dir(folder):
-        on_the_way = next((p for p in [folder, *folder.parents] if p.exists()), None)
+        on_the_way = _nearest_existing(folder)
         reason = f"{_short(str(on_the_way))} is a file, not a folder" if on_the_way is not None and not on_the_way.is_dir() else \
             f"the folder {_short(str(folder))} does not exist"
         raise CaseError(where, "", f"cannot be written: {reason}")
@@ -184,6 +184,18 @@ def _check_writable_file(path: Path, folder_to_be_made: bool = False) -> None:
         raise CaseError(where, "", "exists and is not a regular file")
     if mode is not None and not os.access(path, os.W_OK) or mode is None and not os.access(folder, os.W_OK | os.X_OK):
         raise CaseError(where, "", "cannot be written: not writable")
+
+
+def _name_too_long(path: Path) -> str:
+    """Why ``path``'s own name cannot exist on its file system ("its name is 305 bytes, and the file system allows 255"),
+    or "" where it can."""
+    size, limit = len(os.fsencode(path.name)), _name_limit(path.parent)
+    return f"its name is {size} bytes, and the file system allows {limit}" if size > limit else ""
+
+
+def _nearest_existing(path: Path) -> Path | None:
+    """``path`` itself or its nearest parent that exists (None where none does)."""
+    return next((p for p in [path, *path.parents] if p.exists()), None)
 
 
 def _name_limit(folder: Path) -> int:
@@ -208,7 +220,7 @@ def _presets(args) -> int:
 def _init(args) -> int:
     text = preset_text(args.name)
     target = Path(args.path) if args.path else Path(f"{args.name}.toml")
-    if len(os.fsencode(target.name)) <= _name_limit(target.parent) and _is_dir(target):  # a folder: write NAME.toml into it
+    if not _name_too_long(target) and _is_dir(target):  # a folder: write NAME.toml into it
         target = target / f"{args.name}.toml"
     where = _short(str(target))
     _check_writable_file(target)

@@ -35,6 +35,8 @@ from functools import cached_property
 
 import numpy as np
 
+from .plausibility import shown_apart
+
 INCH = 0.0254
 """One inch in metres (exact)."""
 
@@ -78,15 +80,6 @@ class UndercutWarning(GeometryWarning):
     into an error when the undercut reaches the mating gear's contact (see
     :func:`generated_form_point`).
     """
-
-
-def _below_one(ratio: float) -> str:
-    """A ratio just below 1 for a message, with the digits that show it is below ("0.99999", not "1")."""
-    for digits in range(4, 18):
-        text = f"{ratio:.{digits}g}"
-        if float(text) < 1.0:
-            return text
-    return repr(ratio)
 
 
 class GearInputError(ValueError):
@@ -1604,7 +1597,7 @@ class GearPair:
         _check(
             self.contact_ratio >= 1.0,
             "contact_ratio",
-            f"{_below_one(self.contact_ratio)} is below 1: the teeth lose contact between pairs; "
+            f"{shown_apart(self.contact_ratio, 1.0)} is below 1: the teeth lose contact between pairs; "
             "increase the addendum, the teeth, or reduce the centre distance",
         )
 

@@ -451,6 +451,19 @@ PROFILE_CHECK_POINTS = 241
 checked against the tooth's half thickness (:func:`check_against_pair`). [-]"""
 
 
+def _shares(modification: ProfileModification, pair: GearPair, which: str, roll: float) -> dict[str, float]:
+    """What each part of ``modification`` (tip_relief, root_relief, slope_error, deviation: the case keys) removes at one
+    roll angle of its gear, for a message naming the part responsible. [m]"""
+    parts = {
+        "tip_relief": ProfileModification(tip_relief=modification.tip_relief),
+        "root_relief": ProfileModification(root_relief=modification.root_relief),
+        "slope_error": ProfileModification(slope_error=modification.slope_error),
+        "deviation": ProfileModification(measured=modification.measured),
+    }
+    at = np.array([roll], dtype=float)
+    return {name: float(_summed(part, pair, which, at)[0]) for name, part in parts.items()}
+
+
 def _check_total_depth(modification: ProfileModification, pair: GearPair, which: str) -> None:
     """Refuse modifications whose sum removes more than half the tooth's thickness anywhere on the active profile.
 
@@ -468,15 +481,7 @@ def _check_total_depth(modification: ProfileModification, pair: GearPair, which:
     worst = int(np.argmax(total - deepest))
     if total[worst] <= deepest[worst]:
         return
-    at = roll[worst : worst + 1]
-    parts = {
-        "tip_relief": ProfileModification(tip_relief=modification.tip_relief),
-        "root_relief": ProfileModification(root_relief=modification.root_relief),
-        "slope_error": ProfileModification(slope_error=modification.slope_error),
-        "deviation": ProfileModification(measured=modification.measured),
-    }
-    shares = {name: float(_summed(part, pair, which, at)[0]) for name, part in parts.items()}
-    shares = {name: share for name, share in shares.items() if share != 0.0}
+    shares = {name: share for name, share in _shares(modification, pair, which, roll[worst]).items() if share != 0.0}
     key = max(shares, key=shares.get)
     listed = ", ".join(f"{name} {_depth(share)}" for name, share in shares.items())
     raise GearInputError(
@@ -584,29 +589,29 @@ def check_added_material(pair: GearPair, pinion_modification=None, gear_modifica
         ``gear`` is that gear.
     """
     position = pair.contact_positions(points)
-    separation = pair_separation(pair, position, pinion_modification, gear_modification)
+    rolls = dict(zip(GEARS, roll_angles_at(pair, position)))
+    modifications = {"pinion": pinion_modification, "gear": gear_modification}
+    deviations = {}  # each gear's deviation along the path (checked once: pair_separation would check each again)
+    for which, modification in modifications.items():
+        if modification is None:
+            deviations[which] = np.zeros_like(rolls[which])
+        else:
+            check_against_pair(modification, pair, which)
+            deviations[which] = _summed(modification, pair, which, rolls[which])
+    separation = deviations["pinion"] + deviations["gear"]  # pair_separation's sum
     worst = int(np.argmin(separation))
     backlash = pair.normal_backlash
     if separation[worst] >= -backlash:
         return
-    rolls = dict(zip(GEARS, roll_angles_at(pair, position[worst : worst + 1])))
-    modifications = {"pinion": pinion_modification, "gear": gear_modification}
-    own = {which: float(gear_deviation(modifications[which], pair, which, rolls[which])[0]) for which in GEARS}
+    own = {which: float(deviations[which][worst]) for which in GEARS}
     which = min(own, key=own.get)
-    modification = modifications[which]
-    parts = {
-        "tip_relief": ProfileModification(tip_relief=modification.tip_relief),
-        "root_relief": ProfileModification(root_relief=modification.root_relief),
-        "slope_error": ProfileModification(slope_error=modification.slope_error),
-        "deviation": ProfileModification(measured=modification.measured),
-    }
-    shares = {name: float(_summed(part, pair, which, rolls[which])[0]) for name, part in parts.items()}
+    shares = _shares(modifications[which], pair, which, rolls[which][worst])
     key = min(shares, key=shares.get)
     raise GearInputError(
         key,
         f"the two gears' modifications must add at most the normal backlash ({_depth(backlash)}: [mesh] backlash, and centre_distance) of material to a tooth pair, so that "
         f"the drive flanks let go before the back flanks strike; at {_depth(position[worst] - pair.start_of_contact)} along the "
-        f"path of contact from its start (pinion roll angle {np.degrees(rolls['pinion'][0]):.4g} deg) they add "
+        f"path of contact from its start (pinion roll angle {np.degrees(rolls['pinion'][worst]):.4g} deg) they add "
         f"{_depth(-separation[worst])} (the pinion {_adds(own['pinion'])}, the gear {_adds(own['gear'])})",
         which,
     )

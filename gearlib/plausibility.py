@@ -95,6 +95,9 @@ class Range:
     rule : str
         The hard rule as messages state it, where the limits alone would
         not say it well (``"within [0, 1)"``).
+    below_typical : str
+        What a value below the typical range means, said in its message
+        (where no other hint is given).
     """
 
     what: str
@@ -105,6 +108,7 @@ class Range:
     unit: str
     scale: float = 1.0
     rule: str = ""
+    below_typical: str = ""
 
     def show(self, value: float, apart_from: float | None = None) -> str:
         """``value`` [SI] in the range's unit, four significant digits; more where it would otherwise print as
@@ -145,19 +149,13 @@ KEY_RANGES: dict[str, Range] = {
     "transmitted_load": Range("transmitted load", 1e-3, 1.0, 1e7, 1e9, "N"),
     "tooth_stiffness_scale": Range("tooth stiffness scale", 1e-3, 0.1, 10.0, 100.0, ""),
     "gear_inertia_scale": Range("gear inertia scale", 1e-3, 0.01, 100.0, 1e4, ""),
-    "mesh_ratio": Range("mesh damping ratio", 0.0, 0.01, 0.3, 1 - 1e-9, "", rule="within [0, 1)"),
+    "mesh_ratio": Range("mesh damping ratio", 0.0, 0.01, 0.3, 1 - 1e-9, "", rule="within [0, 1)", below_typical=(
+        "so lightly damped a mesh has only the shafts' damping to limit a resonance or a rattle across the backlash: "
+        "dynamic factors reach hundreds or thousands (they measure the missing damping, not the gears) and a motion "
+        "may not settle (response_type \"not settled\"); measured geared systems have 0.03 to 0.17 (report, Eq. III.13)")),
     "shaft_ratio": Range("shaft damping ratio", 0.0, 0.0, 0.1, 1 - 1e-9, "", rule="within [0, 1)"),
 }
 """Plausible range of each input key (by case-file key name), in SI."""
-
-BELOW_TYPICAL_NOTES: dict[str, str] = {
-    "mesh_ratio": (
-        "so lightly damped a mesh has only the shafts' damping to limit a resonance or a rattle across the backlash: "
-        "dynamic factors reach hundreds or thousands (they measure the missing damping, not the gears) and a motion "
-        "may not settle (response_type \"not settled\"); measured geared systems have 0.03 to 0.17 (report, Eq. III.13)"
-    ),
-}
-"""What a value below a key's typical range means, said in its warning (by ``KEY_RANGES`` name)."""
 
 RELATIVE_RANGES: dict[str, Range] = {
     "face_width_per_module": Range("face width / module", 0.5, 1.0, 40.0, 200.0, "modules"),
@@ -207,7 +205,8 @@ def check_value(value: float, bounds: Range, location: str, hint: str = "") -> f
     location : str
         Where it comes from, for messages (``"[pinion] face_width"``).
     hint : str
-        A sentence appended to the message (e.g. the unit the user probably meant).
+        A sentence appended to the message (e.g. the unit the user probably meant); without one, the
+        range's ``below_typical`` note for a value below its typical range.
 
     Returns
     -------
@@ -219,6 +218,8 @@ def check_value(value: float, bounds: Range, location: str, hint: str = "") -> f
     PlausibilityError
         Outside the hard limits, with ``location``.
     """
+    if not hint and value < bounds.typical_low:
+        hint = bounds.below_typical
     hint = f"; {hint}" if hint else ""
     if not math.isfinite(value):
         raise PlausibilityError(f"must be finite; got {value}", location)

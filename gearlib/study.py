@@ -1036,7 +1036,7 @@ def _seeded_solutions(system, rpm: float, reached: list, solver_options) -> list
                 found = _attractor(system, found, None, solver_options, start=state)
             elif not found.converged:  # no period-1 orbit near this seed: a period-2 one (a rattle across the backlash, say)?
                 found = periodic_orbit(system, rpm, period_multiple=2, initial_state=state,
-                                       **{name: solver_options[name] for name in ("substeps", "tolerance") if name in solver_options})
+                                       **_orbit_options(solver_options))
             if found.attracting and not _is_known(system, found, known):
                 known.append(found)
                 orbits = [r for r in known if _on_period_1(r)]
@@ -1198,10 +1198,6 @@ def _continued(system, trail: list, rpm: float, step, solver_options):
     direction = math.copysign(1.0, total)
     size = abs(total) if step is None else min(abs(total), step)
     multiple = last.period_multiple if last.periodic else 1  # a stable period-k orbit is followed on its k-fold period map
-    if multiple > 1:
-        from .dynamics.attractor import periodic_orbit
-
-        orbit_options = {name: solver_options[name] for name in ("substeps", "tolerance") if name in solver_options}
     for _ in range(MAX_CONTINUATION_STEPS):
         here = trail[-1].speed_rpm
         remaining = abs(rpm - here)
@@ -1249,8 +1245,7 @@ def _continuation_step(system, trail: list, speed: float, multiple: int, solver_
     else:
         from .dynamics.attractor import periodic_orbit
 
-        orbit_options = {name: solver_options[name] for name in ("substeps", "tolerance") if name in solver_options}
-        response = periodic_orbit(system, speed, period_multiple=multiple, initial_state=start, **orbit_options)
+        response = periodic_orbit(system, speed, period_multiple=multiple, initial_state=start, **_orbit_options(solver_options))
     miss = _state_distance(system, response.initial_state, start, speed) if response.converged else math.inf
     if miss > _allowed_miss(system, trail[-1]):
         miss = math.inf
@@ -1258,6 +1253,11 @@ def _continuation_step(system, trail: list, speed: float, multiple: int, solver_
     if not joined and miss < math.inf and not (response.stable or (multiple == 1 and _loses_stability_without_turning(system, response))):
         miss = math.inf  # unstable by a multiplier through +1: past a fold, on the branch between (not followed)
     return response, miss, joined
+
+
+def _orbit_options(solver_options: dict) -> dict:
+    """The options of :func:`gearlib.dynamics.steady_state` that :func:`gearlib.dynamics.attractor.periodic_orbit` takes too."""
+    return {name: solver_options[name] for name in ("substeps", "tolerance") if name in solver_options}
 
 
 def _lattice_edge(good, bad_speed: float, probe):

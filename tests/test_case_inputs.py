@@ -496,6 +496,9 @@ def test_the_smaller_messages_say_what_they_mean():
 
 
 def test_a_contact_ratio_below_one_by_a_hair_says_so():
-    from gearlib.geometry import _below_one
+    from gearlib.plausibility import shown_apart
+
+    def _below_one(ratio):  # what GearPair's contact-ratio message prints
+        return shown_apart(ratio, 1.0)
 
     assert _below_one(0.95634) == "0.9563" and _below_one(0.99999994) == "0.9999999" and float(_below_one(1 - 1e-15)) < 1
