@@ -1,0 +1,179 @@
+"""The parametric study's explorer (report §III.3, Figures III.4, III.7-III.11)."""
+
+from __future__ import annotations
+
+import warnings
+
+import ipywidgets as w
+import matplotlib.pyplot as plt
+
+from .. import figures
+from .base import SLIDER_LAYOUT, SLIDER_STYLE, SweepingExplorer, make_slider, speed_range_slider, two_columns
+
+__all__ = ["STUDY_SLIDERS", "study_base_value", "StudyExplorer", "study_explorer"]
+
+
+STUDY_SLIDERS = {
+    # parameter: (description, min, max, step, scale from the slider to SI)
+    "transmitted_load": ("load [lbf]", 100.0, 5000.0, 100.0, 4.4482216152605),
+    "mesh_damping_ratio": ("mesh damping ratio", 0.01, 0.3, 0.01, 1.0),  # not 0: see DynamicsExplorer
+    "tooth_stiffness_scale": ("tooth stiffness x", 0.5, 2.0, 0.05, 1.0),
+    "gear_inertia_scale": ("gear inertia x", 0.25, 2.0, 0.05, 1.0),
+    "shaft_stiffness": ("shaft stiffness [lb in/rad]", 1000.0, 50000.0, 1000.0, 4.4482216152605 * 0.0254),
+    "diametral_pitch": ("diametral pitch [1/in]", 4.0, 16.0, 1.0, 1.0),
+}
+
+
+def study_base_value(case, parameter: str) -> float:
+    """The base case's value of a study parameter, in the units :func:`gearlib.study.vary` takes.
+
+    Parameters
+    ----------
+    case : gearlib.case.Case
+        The base case.
+    parameter : str
+        One of :data:`gearlib.study.PARAMETERS`.
+
+    Returns
+    -------
+    float
+        ``transmitted_load`` [N]; ``mesh_damping_ratio`` [-];
+        ``tooth_stiffness_scale`` and ``gear_inertia_scale``: 1 (the case
+        itself) [-]; ``shaft_stiffness``: the input shaft's [N m/rad] (the
+        study sets both shafts to it); ``diametral_pitch`` [1/in].
+    """
+    from ..study import check_parameter
+
+    check_parameter(parameter)
+    if parameter == "transmitted_load":
+        return float(case.transmitted_load)
+    if parameter == "mesh_damping_ratio":
+        return float(case.mesh_damping_ratio)
+    if parameter == "shaft_stiffness":
+        return float(case.input_shaft.stiffness)
+    if parameter == "diametral_pitch":
+        return float(case.pair.pinion.diametral_pitch)
+    return 1.0  # the scales
+
+
+class StudyExplorer(SweepingExplorer):
+    """Live speed sweep against one study parameter (report §III.3, Figures III.4, III.7-III.11).
+
+    Controls: ``speeds`` (a range [rpm]), ``parameter`` (one of
+    :data:`gearlib.study.PARAMETERS`) and ``value`` (its slider, in the
+    units of :data:`STUDY_SLIDERS`).  A 100-speed sweep of the varied case
+    is drawn against the base case: first the branches swept up, then
+    (:meth:`refine`) the branches swept down onto them, where two solutions
+    coexist (:func:`gearlib.study.sweep_stages`).  Choosing a parameter puts its slider
+    at the base case's value (:func:`study_base_value`, within the slider's
+    range), where the varied case is the base case and nothing is solved.
+    :attr:`sweep` is the last :class:`gearlib.study.SweepResult`.  See
+    :class:`~gearlib.explorers.SweepingExplorer` for the memo of sweeps.
+    """
+
+    name = "study"
+
+    def __init__(self, case=None, points: int = 100):
+        from ..case import load_case
+        from ..study import PARAMETERS
+
+        self.case = case or load_case("nasa-baseline")
+        self._init_sweeps(points)
+        self.controls = {
+            "speeds": speed_range_slider((1000.0, 14000.0)),
+            "parameter": w.Dropdown(options=PARAMETERS, value="mesh_damping_ratio", description="parameter", style=SLIDER_STYLE, layout=w.Layout(**SLIDER_LAYOUT)),
+            # The range of the starting parameter, at the base case's value, as react sets them for any parameter
+            # (issue 15: it started at 0.05 while the base case's damping is 0.10).
+            "value": make_slider(w.FloatSlider, STUDY_SLIDERS["mesh_damping_ratio"][0], self.base_slider_value("mesh_damping_ratio"),
+                                 *STUDY_SLIDERS["mesh_damping_ratio"][1:4]),
+        }
+        figure = plt.figure(figsize=(9.5, 4.6))
+        grid = figure.add_gridspec(1, 1, left=0.08, right=0.98, bottom=0.12, top=0.95)
+        self.axes = {"sweep": figure.add_subplot(grid[0])}
+        self._finish(figure, lambda e: [two_columns(e, ("speeds", "parameter"), ("value",), [e.readout])])
+
+    def base_slider_value(self, parameter: str) -> float:
+        """The base case's value of ``parameter`` in its slider's units, clamped to the slider's range."""
+        _, lo, hi, _, scale = STUDY_SLIDERS[parameter]
+        return min(max(study_base_value(self.case, parameter) / scale, lo), hi)
+
+    def is_base_value(self, parameter: str, value: float) -> bool:
+        """True when the slider ``value`` is the base case's own value of ``parameter`` (not a clamped one)."""
+        exact = study_base_value(self.case, parameter) / STUDY_SLIDERS[parameter][4]
+        return value == exact == self.base_slider_value(parameter)
+
+    def react(self, name: str, change: dict) -> None:
+        """A new parameter gives the value slider its range, description and the base case's value."""
+        if name != "parameter":
+            return
+        description, lo, hi, step, _ = STUDY_SLIDERS[change["new"]]
+        slider = self.controls["value"]
+        slider.min, slider.max = min(lo, slider.min), max(hi, slider.max)
+        slider.min, slider.max, slider.step = lo, hi, step
+        slider.value = self.base_slider_value(change["new"])
+        slider.description = description
+
+    @property
+    def sweep(self):
+        """The varied case's sweep drawn last, or None."""
+        return None if self.result is None else self.result[1]
+
+    def compute(self, v: dict):
+        """The base case's sweep (remembered) and the varied case's branch swept up; :meth:`refine` adds
+        the branch swept down (unless the varied case's two-way sweep is remembered already)."""
+        from ..study import vary
+
+        self.solver_calls = []
+        speeds = self._speeds(v)
+        parameter, value = v["parameter"], v["value"]
+        label = f"{parameter} = {value:g}"
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore")
+            base, base_rest = self._staged_sweep(("base case",), self.case.gear_system, speeds, "base case")
+            if self.is_base_value(parameter, value):  # the varied case is the base case
+                sweep, rest = self._labelled(base, label), None
+            else:
+                scale = STUDY_SLIDERS[parameter][4]
+                sweep, rest = self._staged_sweep((parameter, value), lambda: vary(self.case, parameter, value * scale).gear_system(),
+                                                 speeds, label)
+        rests = (base_rest, rest) if base_rest or rest else None
+        return base, sweep, list(self.solver_calls), rests
+
+    def refine(self, values: dict, result):
+        """The two-way sweeps (the base case's and the varied case's), from the branches swept up drawn first."""
+        base, sweep, _, rests = result
+        if rests is None:
+            return None
+        base_rest, rest = rests
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore")
+            base = base_rest() if base_rest else base
+            if rest:
+                sweep = rest()
+            elif base_rest:  # the varied case is the base case
+                sweep = self._labelled(base, sweep.label)
+        return base, sweep, list(self.solver_calls), None
+
+    def draw(self, result) -> str:
+        ax = self.axes["sweep"]
+        base, sweep, calls, rest = result
+        figures.draw_branches(ax, base, color="0.6", label="base case", lw=1.2, separation=False)
+        figures.draw_branches(ax, sweep, color="C0", label=sweep.label)
+        ax.set_xlabel("pinion speed [rpm]")
+        ax.set_ylabel("dynamic factor")
+        ax.set_yscale("linear")
+        figures.dynamic_factor_scale(ax, [base.dynamic_factor, sweep.dynamic_factor])
+        ax.legend(fontsize=figures.FONT_SMALL, loc="upper right")
+        rows = [(p.kind + " resonance", f"{p.speed_rpm:.0f} rpm, DF {p.dynamic_factor:.3f}") for p in sweep.peaks if p.kind != "other"]
+        rows += [("two solutions", f"{low:.0f}-{high:.0f} rpm") for low, high in sweep.bands]
+        if rest is not None:
+            rows.append(("branch swept down", "<i>sweeping&hellip;</i>"))
+        rows.append(("speeds solved", f"{sweep.speed_rpm.size}{' x 2 directions' if sweep.direction == 'both' else ''} ({int((~sweep.converged).sum())} not converged)"))
+        rows.append(self._solver_row(calls))
+        body = "".join(f"<tr><td>{a}</td><td style='text-align:right'>{b}</td></tr>" for a, b in rows)
+        return f"<table class='gearlib-readout'>{body}</table>"
+
+
+def study_explorer(case=None, points: int = 100) -> StudyExplorer:
+    """Build the parametric study's explorer (see :class:`StudyExplorer`); default case nasa-baseline."""
+    return StudyExplorer(case, points)

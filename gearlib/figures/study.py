@@ -1,0 +1,280 @@
+"""Figures of the parametric study (report §III.3): Figures III.4-III.11, and Figure III.7 in the report's form."""
+
+from __future__ import annotations
+
+import matplotlib.pyplot as plt
+import numpy as np
+from matplotlib.figure import Figure
+
+from .style import FONT_SMALL, ZONE_COLORS
+
+__all__ = [
+    "draw_branches", "figure_dynamic_factor", "figure_response_surface", "figure_response_contour",
+    "LOG_SCALE_RATIO", "dynamic_factor_scale", "figure_parameter_effect", "draw_load_effect", "figure_load_effect"
+]
+
+def draw_branches(ax, sweep, color="C0", label="gearlib", lw=2.0, separation=True, down_color=None, ls="-"):
+    """Dynamic factor against speed: each branch of a two-way sweep, and its jumps.
+
+    The branch swept up is drawn in ``ls`` (solid); where the branch swept
+    down differs from it (a band of coexisting solutions) that one is drawn
+    dashed, in ``down_color``; each branch neither run reaches
+    (:attr:`gearlib.study.SweepResult.others`, found from seeded starts) is
+    dotted; the unstable orbits between a branch's folds, where the sweep
+    traced them (:attr:`gearlib.study.SweepResult.unstable`), are dashed grey; each jump is a vertical arrow from the branch's last dynamic
+    factor to the one it lands on.  An open circle marks each speed where
+    the envelope's motion is not a period-1 orbit (a period-k orbit, or the
+    envelope of a motion that is not periodic).  A one-direction
+    sweep is one line.  With ``separation``, a tick along the bottom marks
+    each speed where the teeth separate (on the envelope).
+    """
+    down_color = down_color or color
+    order = np.argsort(sweep.speed_rpm, kind="stable")
+    speed = sweep.speed_rpm[order]
+    if sweep.up is None or sweep.down is None:
+        ax.plot(speed, sweep.dynamic_factor[order], color=color, lw=lw, ls=ls, label=label)
+    else:
+        ax.plot(speed, sweep.up.dynamic_factor[order], color=color, lw=lw, ls=ls, label=f"{label}, swept up")
+        apart = sweep.runs_differ[order]
+        if apart.any():
+            ax.plot(speed, np.where(apart, sweep.down.dynamic_factor[order], np.nan), color=down_color, lw=lw, ls="--",
+                    label=f"{label}, swept down")
+        for k, (speeds, factors, stable) in enumerate(sweep.unstable):
+            ax.plot(speeds, factors, color="0.45", lw=0.8 * lw, ls=(0, (4, 3)), label=f"{label}, unstable orbits between the folds" if k == 0 else None)
+        for k, other in enumerate(sweep.others):
+            ax.plot(other.speed_rpm, np.where(other.converged & other.stable, other.dynamic_factor, np.nan), color=down_color,
+                    lw=0.8 * lw, ls=":", label=f"{label}, other stable branch" if k == 0 else None)
+        for jump in sweep.jumps:
+            ax.annotate("", xy=(jump.speed_rpm, jump.dynamic_factor_after), xytext=(jump.speed_rpm, jump.dynamic_factor_before),
+                        arrowprops=dict(arrowstyle="-|>", color=color if jump.direction == "up" else down_color, lw=1.0, shrinkA=0, shrinkB=0))
+    if sweep.response_type is not None:
+        other_motion = sweep.response_type != "period-1"
+        if other_motion.any():
+            ax.plot(sweep.speed_rpm[other_motion], sweep.dynamic_factor[other_motion], "o", mfc="none", mec=color, ms=4, lw=0,
+                    label="no stable period-1 orbit: period-k or not periodic (envelope)")
+    if separation:
+        sep = sweep.separated
+        ax.plot(sweep.speed_rpm[sep], np.full(int(sep.sum()), 0.02), "|", color="C3", ms=6, transform=ax.get_xaxis_transform(),
+                label="teeth separate (envelope)")
+
+
+def figure_dynamic_factor(sweep, critical_speeds=None, label: str = "gearlib", compare=None, title: str | None = None) -> Figure:
+    """Figure III.4 (reproduced): dynamic factor against speed, both branches, the jumps and the resonances marked.
+
+    Parameters
+    ----------
+    sweep : gearlib.study.SweepResult
+        The sweep drawn first (:func:`draw_branches`: swept up solid, swept
+        down dashed where it differs, jumps as arrows).
+    critical_speeds : array_like or None
+        Critical speeds to mark, dashed. [rpm]
+    label : str
+        Legend label of ``sweep``.
+    compare : dict or None
+        ``{label: (sweep, critical_speeds)}``: further systems drawn beside it
+        (thinner, dash-dotted, their critical speeds dotted, their peaks
+        annotated to the left), e.g. the same system on another mesh stiffness.
+    title : str or None
+        The figure's title (default: Figure III.4's).
+    """
+    fig, ax = plt.subplots(figsize=(8, 5.4 if compare else 4.6), layout="constrained")
+    series = [(label, sweep, critical_speeds, ("C0", "C1"), "-", 1)] + [
+        (name, other, speeds, (f"C{2 * k + 2}", f"C{2 * k + 3}"), "-.", -1) for k, (name, (other, speeds)) in enumerate((compare or {}).items())]
+    for k, (name, result, speeds, (color, down_color), style, side) in enumerate(series):
+        draw_branches(ax, result, color=color, label=name, lw=2 if k == 0 else 1.4, separation=k == 0, down_color=down_color, ls=style)
+        for peak in result.peaks:
+            if peak.kind in ("main", "parametric"):
+                where = {"down": ", swept down", "up": ", swept up"}.get(result.branch_of(peak), "") if result.direction == "both" else ""
+                ax.annotate(
+                    f"{peak.kind} resonance{where}\n{peak.speed_rpm:.0f} rpm, DF {peak.dynamic_factor:.2f}",
+                    # the first system's labels above and to the right of its peaks, the others' below and to the
+                    # left: two systems' peaks at nearby speeds would otherwise put their labels on each other
+                    (peak.speed_rpm, peak.dynamic_factor), xytext=(12 * side, 8 if side > 0 else -10), textcoords="offset points",
+                    fontsize=FONT_SMALL, ha="left" if side > 0 else "right", va="bottom" if side > 0 else "top", color="k" if k == 0 else color,
+                    arrowprops=dict(arrowstyle="-", color="0.4" if k == 0 else color),
+                )
+        if speeds is not None:
+            for n in speeds:
+                if result.speed_rpm.min() <= n <= result.speed_rpm.max():
+                    ax.axvline(n, color="0.5" if k == 0 else color, ls="--" if k == 0 else ":", lw=0.8)
+                    ax.annotate(f"critical {n:.0f} rpm", (n, 1.0), xycoords=("data", "axes fraction"), xytext=(2 * side, -12 - 11 * k),
+                                textcoords="offset points", fontsize=FONT_SMALL, ha="left" if side > 0 else "right", color="0.4" if k == 0 else color)
+    ax.set_xlabel("pinion speed [rpm]")
+    ax.set_ylabel("dynamic factor (dynamic / static load)")
+    ax.set_ylim(bottom=0, top=max(float(np.nanmax(result.dynamic_factor)) for _, result, *_ in series) * 1.25)
+    if compare:  # below the axes: inside, it would cover the curves or the annotations
+        fig.legend(*ax.get_legend_handles_labels(), fontsize=FONT_SMALL, loc="outside lower center", ncol=2)
+    else:
+        ax.legend(fontsize=FONT_SMALL, loc="upper right")
+    fig.suptitle(title or "Figure III.4 (reproduced): dynamic load response against speed", fontsize=11)
+    return fig
+
+
+def figure_response_surface(sweep) -> Figure:
+    """Figure III.5 (reproduced): dynamic factor over speed and contact position (3-D)."""
+    fig = plt.figure(figsize=(8.5, 6), layout="constrained")
+    ax = fig.add_subplot(projection="3d")
+    n = sweep.dynamic_load.shape[1]
+    position, speed = np.meshgrid(np.arange(1, n + 1), sweep.speed_rpm)
+    ax.plot_surface(speed, position, sweep.dynamic_load / sweep.static_load, cmap="viridis", linewidth=0, antialiased=True, rcount=80, ccount=60)
+    ax.set_xlabel("speed [rpm]")
+    ax.set_ylabel(f"contact position (1-{n}, one mesh cycle)")
+    ax.set_zlabel("dynamic load / static load")
+    ax.view_init(elev=30, azim=-60)
+    fig.suptitle("Figure III.5 (reproduced): system dynamic response", fontsize=11)
+    return fig
+
+
+def figure_response_contour(sweep, pair=None) -> Figure:
+    """Figure III.6 (reproduced): contour of the dynamic factor, separation shaded.
+
+    Positions are numbered 1 to n over one mesh cycle (the report's 121),
+    1 at A.  With ``pair`` (the sweep's :class:`gearlib.geometry.GearPair`),
+    the points A, B and C of the line of action are marked: the cycle runs
+    from A to C, the double-contact zone from A to B (where the report
+    places the separation), single contact from B to C.
+    """
+    fig, ax = plt.subplots(figsize=(8.5, 5.4), layout="constrained")
+    n = sweep.dynamic_load.shape[1]
+    position = np.arange(1, n + 1)
+    ratio = sweep.dynamic_load / sweep.static_load
+    contour = ax.contour(position, sweep.speed_rpm, ratio, levels=12, cmap="viridis", linewidths=1)
+    ax.clabel(contour, fontsize=FONT_SMALL, fmt="%.1f")
+    ax.contourf(position, sweep.speed_rpm, sweep.separation.astype(float), levels=[0.5, 1.5], colors=["#fb9a99"], alpha=0.6)
+    ax.plot([], [], "s", color="#fb9a99", label="teeth separate")
+    peak_position = np.argmax(ratio, axis=1) + 1
+    ax.plot(peak_position, sweep.speed_rpm, ".", color="k", ms=3, label="highest load at each speed")
+    if pair is not None and sweep.roll_angle is not None:
+        path = sweep.roll_angle * pair.pinion.base_radius
+        points = pair.line_of_action_points
+        if points["B"] < points["C"]:
+            b = float(np.interp(points["B"], path, position))
+            ax.axvspan(position[0], b, color=ZONE_COLORS["double"], alpha=0.08, lw=0, label="double contact A-B")
+            names = ("A", "B", "C")
+        else:  # high contact ratio: three pairs while the pair two base pitches ahead is on the path
+            end = float(np.interp(points["D"] - 2 * pair.base_pitch, path, position))
+            ax.axvspan(position[0], end, color=ZONE_COLORS["triple"], alpha=0.08, lw=0, label="triple contact")
+            names = ("A", "C")
+        for name in names:
+            at = float(np.interp(points[name], path, position, right=np.nan))
+            if name == "C" and not np.isfinite(at):  # the cycle ends one base pitch after A, at C
+                at = float(n)
+            ax.axvline(at, color="k", lw=1.0, ls="--")
+            ax.annotate(name, (at, 1.0), xycoords=("data", "axes fraction"), xytext=(0, 3), textcoords="offset points",
+                        ha="center", va="bottom", fontsize=10, fontweight="bold")
+    ax.set_xlabel(f"contact position (1 to {n} over one mesh cycle, 1 = A)")
+    ax.set_ylabel("pinion speed [rpm]")
+    fig.legend(*ax.get_legend_handles_labels(), fontsize=FONT_SMALL, loc="outside lower center", ncol=3)
+    fig.suptitle("Figure III.6 (reproduced): contour plot of the dynamic response (dynamic / static load)", fontsize=11)
+    return fig
+
+
+LOG_SCALE_RATIO = 20.0
+"""Where the largest dynamic factor of a figure exceeds this many times the smallest (a rattle across
+the backlash beside ordinary resonances), its axis is logarithmic, so that every curve stays
+readable; otherwise linear from zero. [-]"""
+
+
+def dynamic_factor_scale(ax, factors) -> None:
+    """A linear dynamic-factor axis from zero, or a logarithmic one where the curves span more than :data:`LOG_SCALE_RATIO`."""
+    values = np.concatenate([np.ravel(f) for f in factors])
+    values = values[np.isfinite(values) & (values > 0)]
+    if values.size and values.max() > LOG_SCALE_RATIO * values.min():
+        ax.set_yscale("log")
+        ax.set_ylabel(ax.get_ylabel().split(" (")[0] + (" (envelope)" if " (envelope" in ax.get_ylabel() else "") + ", log scale")
+    else:
+        ax.set_ylim(bottom=0)
+
+
+def figure_parameter_effect(results: dict, parameter_label: str, number: str, title: str) -> Figure:
+    """Figures III.7-III.11 (reproduced): dynamic factor against speed for each parameter value.
+
+    Each curve is the sweep's :attr:`~gearlib.study.SweepResult.dynamic_factor`
+    (for a two-way sweep the envelope of every stable solution); its legend gives the
+    highest peak of that curve.
+    """
+    fig, ax = plt.subplots(figsize=(8, 5.2), layout="constrained")
+    for value, sweep in results.items():
+        peak = sweep.peaks[0] if sweep.peaks else None
+        where = "envelope peak" if sweep.direction == "both" else "peak"
+        label = f"{parameter_label} = {value:g}" + (f"  ({where} {peak.dynamic_factor:.3f} at {peak.speed_rpm:.0f} rpm)" if peak else "")
+        ax.plot(sweep.speed_rpm, sweep.dynamic_factor, lw=1.6, label=label)
+    ax.set_xlabel("pinion speed [rpm]")
+    ax.set_ylabel("dynamic factor" + (" (envelope of every stable solution found)" if any(s.direction == "both" for s in results.values()) else ""))
+    dynamic_factor_scale(ax, [sweep.dynamic_factor for sweep in results.values()])
+    # below the axes: inside, a legend can cover a peak
+    handles, labels = ax.get_legend_handles_labels()
+    fig.legend(handles, labels, fontsize=FONT_SMALL, loc="outside lower center", ncol=1 if max(map(len, labels)) > 40 else 2)
+    fig.suptitle(f"Figure {number} (reproduced): {title}", fontsize=11)
+    return fig
+
+
+# ---------------------------------------------------------------------------
+# Figure III.7 in the report's form (§III.3.2)
+# ---------------------------------------------------------------------------
+
+
+def draw_load_effect(ax, table):
+    """Maximum dynamic load [lb] against transmitted load [lb], one curve per speed (Figure III.7).
+
+    ``table`` is :func:`gearlib.study.load_effect`.  The branch swept up is
+    drawn solid with circles; where the branch swept down differs at some
+    load (a band of coexisting solutions), it is drawn dashed with squares
+    in the same colour.  The dotted line is dynamic load = transmitted load
+    (a dynamic factor of 1).
+    """
+    scale = 1 / 4.4482216152605  # N -> lb
+    for k, (rpm, rows) in enumerate(table.groupby("speed_rpm", sort=False)):
+        color = f"C{k}"
+        load = rows["transmitted_load_N"].to_numpy() * scale
+        ax.plot(load, rows["up_N"].to_numpy() * scale, "o-", color=color, lw=1.6, ms=4,
+                label=f"{rpm:.0f} rpm" + (", swept up" if rows["coexist"].any() else ""))
+        if rows["coexist"].any():
+            ax.plot(load, rows["down_N"].to_numpy() * scale, "s--", color=color, lw=1.4, ms=4, mfc="none",
+                    label=f"{rpm:.0f} rpm, swept down")
+    top = float(table["transmitted_load_N"].max()) * scale
+    ax.plot([0, top], [0, top], ":", color="0.4", lw=1.0, label="dynamic load = transmitted load")
+    ax.set_xlim(0, top * 1.05)
+    ax.set_ylim(0, float(table[["up_N", "down_N"]].to_numpy().max()) * scale * 1.08)
+    ax.set_xlabel("transmitted load [lb]")
+    ax.set_ylabel("maximum dynamic load [lb]")
+    ax.legend(fontsize=FONT_SMALL, loc="upper center", bbox_to_anchor=(0.5, -0.14), ncol=2)  # below: the curves fill the axes
+
+
+def figure_load_effect(loads: dict, speeds_rpm, with_speed_panel: bool = True) -> Figure:
+    """Figure III.7 (reproduced): the maximum dynamic load against the transmitted load, one curve per speed.
+
+    The left panel's data are :func:`gearlib.study.load_effect`.
+
+    Parameters
+    ----------
+    loads : dict
+        ``{transmitted load [N]: SweepResult}`` (:func:`gearlib.study.parameter_study`
+        over ``"transmitted_load"``), on one speed grid.
+    speeds_rpm : array_like
+        The speeds of the curves (the nearest of the grid). [rpm]
+    with_speed_panel : bool
+        Add a second panel: the dynamic factor against speed for each load
+        (the envelope of every stable solution), the chosen speeds marked.
+    """
+    from ..study import load_effect
+
+    table = load_effect(loads, speeds_rpm)
+    if with_speed_panel:
+        fig, (ax, ax_speed) = plt.subplots(1, 2, figsize=(11, 5.6), layout="constrained", width_ratios=(1, 1.15))
+    else:
+        fig, ax = plt.subplots(figsize=(6.5, 5.6), layout="constrained")
+    draw_load_effect(ax, table)
+    ax.set_title("the report's form: one curve per speed", fontsize=10)
+    if with_speed_panel:
+        for value, sweep in loads.items():
+            ax_speed.plot(sweep.speed_rpm, sweep.dynamic_factor, lw=1.4, label=f"{value / 4.4482216152605:g} lb")
+        for rpm in table["speed_rpm"].unique():
+            ax_speed.axvline(rpm, color="0.6", lw=0.8, ls=":")
+        ax_speed.set_xlabel("pinion speed [rpm]")
+        ax_speed.set_ylabel("dynamic factor (envelope of every stable solution)")
+        ax_speed.set_ylim(bottom=0)
+        ax_speed.set_title("the same sweeps against speed (dotted: the speeds at left)", fontsize=10)
+        ax_speed.legend(fontsize=FONT_SMALL, loc="upper right", title="transmitted load", title_fontsize=FONT_SMALL)
+    fig.suptitle("Figure III.7 (reproduced): effect of the applied load on the dynamic load", fontsize=11)
+    return fig
