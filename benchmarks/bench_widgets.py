@@ -1,6 +1,6 @@
 """Benchmark: how long each chapter explorer takes to redraw when a control moves.
 
-Builds every explorer of :mod:`gearlib.widgets` as its chapter notebook
+Builds every explorer of :mod:`gearlib.explorers` as its chapter notebook
 does (the report's gears, the nasa-baseline case, the default number of
 speeds), with no kernel and matplotlib's Agg backend, and moves each control
 programmatically: each slider to a few values across its range (its
@@ -51,19 +51,19 @@ matplotlib.use("Agg")
 import ipywidgets as w  # noqa: E402
 from IPython.core.pylabtools import print_figure  # noqa: E402
 
-from gearlib import widgets  # noqa: E402
+from gearlib import explorers  # noqa: E402
 
 LIMIT_SECONDS = 0.3
 
 # As the chapter notebooks build them (their default points and cases).
 BUILDERS = {
-    "geometry": widgets.geometry_explorer,
-    "stiffness": widgets.stiffness_explorer,
-    "lubrication": widgets.lubrication_explorer,
-    "dynamics": widgets.dynamics_explorer,
-    "study": widgets.study_explorer,
-    "comparison": widgets.comparison_explorer,
-    "quiet_gears": widgets.quiet_gears_explorer,
+    "geometry": explorers.geometry_explorer,
+    "stiffness": explorers.stiffness_explorer,
+    "lubrication": explorers.lubrication_explorer,
+    "dynamics": explorers.dynamics_explorer,
+    "study": explorers.study_explorer,
+    "comparison": explorers.comparison_explorer,
+    "quiet_gears": explorers.quiet_gears_explorer,
 }
 
 
@@ -83,7 +83,7 @@ class Redraw:
     compute, draw, render : float
         The explorer's model calls, its artists and readout, and the PNG. [s]
     solver : tuple
-        The speed sweeps the redraw solved (:class:`gearlib.widgets.SolverCall`;
+        The speed sweeps the redraw solved (:class:`gearlib.explorers.SolverCall`;
         empty for the explorers that solve none, or found them all in their memo).
     """
 
@@ -139,7 +139,7 @@ class Timer:
         self.seconds = {"compute": 0.0, "draw": 0.0}
         for name in self.seconds:
             setattr(explorer, name, self._timed(name, getattr(explorer, name)))
-        self.refines = type(explorer).refine is not widgets.Explorer.refine
+        self.refines = type(explorer).refine is not explorers.Explorer.refine
         self.first_picture = None
         if self.refines:
             refine = explorer.refine

@@ -128,7 +128,7 @@ def _write_sweep(case, folder: Path, quiet: bool) -> None:
     import matplotlib
 
     matplotlib.use("Agg")
-    from .plotting import figure_dynamic_factor, figure_parameter_effect
+    from .figures import figure_dynamic_factor, figure_parameter_effect
     from .study import study_frame
 
     result = case.run_sweep(progress=not quiet)

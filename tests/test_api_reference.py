@@ -14,10 +14,13 @@ from conftest import ROOT, toc_docnames
 
 DOCNAME = "book/api"
 
-# Every gearlib/*.py that is not private (_checks) and not the `python -m gearlib` entry point,
-# and every package gearlib/*/ (gearlib.dynamics, documented as one module from its __init__).
+# Every gearlib/*.py that is not private (_checks), not the `python -m gearlib` entry point and not
+# deprecated, and every package gearlib/*/ (gearlib.dynamics, documented as one module from its __init__).
+# The deprecated modules only re-export a package's names and warn (issue 26: plotting -> figures,
+# widgets -> explorers); documenting them would describe every figure and explorer twice.
+DEPRECATED_MODULES = ("plotting", "widgets")
 PUBLIC_MODULES = sorted(
-    [path.stem for path in (ROOT / "gearlib").glob("*.py") if not path.stem.startswith("_")]
+    [path.stem for path in (ROOT / "gearlib").glob("*.py") if not path.stem.startswith("_") and path.stem not in DEPRECATED_MODULES]
     + [path.parent.name for path in (ROOT / "gearlib").glob("*/__init__.py") if not path.parent.name.startswith("_")]
 )
 PRIVATE_MODULES = sorted(
@@ -94,7 +97,7 @@ def test_api_page_is_in_the_toc():
 
 def test_public_modules_are_found():
     # Guards the glob above: an empty list would make the next test pass vacuously.
-    assert {"geometry", "dynamics", "study", "widgets"} <= set(PUBLIC_MODULES), PUBLIC_MODULES
+    assert {"geometry", "dynamics", "study", "explorers"} <= set(PUBLIC_MODULES), PUBLIC_MODULES
 
 
 @pytest.mark.parametrize("module", PUBLIC_MODULES)
@@ -131,7 +134,7 @@ def test_no_object_is_described_twice(api_page):
 def test_no_module_outside_a_package_imports_its_private_names():
     """Issue 26: what one room uses of another is public and documented.  No gearlib module outside
     gearlib.dynamics imports a private name (a leading underscore) from it; the numerical core never imports
-    the presentation layer (plotting, widgets)."""
+    the presentation layer (figures, explorers, the notebooks' glue, and the old plotting and widgets)."""
     import ast
     from pathlib import Path
 
@@ -142,7 +145,18 @@ def test_no_module_outside_a_package_imports_its_private_names():
             if isinstance(node, ast.ImportFrom) and node.module and node.module.split(".")[0] == "dynamics" and node.level == 1:
                 offences += [f"{path.name}: from .{node.module} import {a.name}" for a in node.names if a.name.startswith("_")]
     assert not offences, offences
-    core = ["geometry", "stiffness", "mesh", "modification", "lubrication", "shafts", "modal", "study", "ratings", "quiet"]
+    core = ["geometry", "stiffness", "mesh", "modification", "lubrication", "shafts", "modal", "dynamics", "study", "ratings", "quiet"]
+    presentation = {"plotting", "widgets", "figures", "explorers", "notebook"}
     for name in core:
-        text = (root / f"{name}.py").read_text(encoding="utf-8")
-        assert "from .plotting" not in text and "from .widgets" not in text, name
+        single = root / f"{name}.py"  # a module, or a package of them
+        for path in [single] if single.exists() else sorted((root / name).glob("*.py")):
+            for node in ast.walk(ast.parse(path.read_text(encoding="utf-8"))):
+                if isinstance(node, ast.Import):
+                    modules = [a.name for a in node.names]
+                elif isinstance(node, ast.ImportFrom):  # relative to gearlib/: level 1 in a module, level 2 in a package
+                    prefix = "gearlib." if node.level == (1 if path.parent == root else 2) else ""
+                    modules = [prefix + ".".join(filter(None, (node.module, a.name))) for a in node.names]
+                else:
+                    continue
+                used = {m.split(".")[1] for m in modules if m.startswith("gearlib.")} & presentation
+                assert not used, f"{path.relative_to(root)} imports gearlib.{used.pop()}"

@@ -421,20 +421,20 @@ def test_just_past_a_period_doubling_the_reported_orbit_is_where_the_iteration_e
 def test_bifurcation_figure(relieved):
     from matplotlib.text import Text
 
-    import gearlib.plotting as gp
+    import gearlib.figures as gf
 
     speeds = np.array([15000.0, 16000.0, 17000.0])
     up = bifurcation_diagram(relieved, speeds, transient_periods=50, recorded_periods=4)
     down = bifurcation_diagram(relieved, speeds[::-1], transient_periods=50, recorded_periods=4)
-    figure = gp.plot_bifurcation_diagram(up, down, unstable_band=(15250.0, 16500.0))
+    figure = gf.plot_bifurcation_diagram(up, down, unstable_band=(15250.0, 16500.0))
     figure.canvas.draw()
     texts = [t for t in figure.findobj(Text) if t.get_visible() and t.get_text().strip()]
-    assert min(t.get_fontsize() for t in texts) >= gp.FONT_SMALL  # issue 15: no text below FONT_SMALL
+    assert min(t.get_fontsize() for t in texts) >= gf.FONT_SMALL  # issue 15: no text below FONT_SMALL
     labels = {t.get_text() for t in texts}
     assert {"run-up", "run-down", "no stable period-1 orbit", "pinion speed [rpm]"} <= labels
     assert any("W/Ws" in text for text in labels)
     with pytest.raises(ValueError, match="labels must give one label per diagram"):
-        gp.plot_bifurcation_diagram(up, down, labels=["only one"])
+        gf.plot_bifurcation_diagram(up, down, labels=["only one"])
     import matplotlib.pyplot as plt
     plt.close("all")
 

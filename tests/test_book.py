@@ -94,7 +94,7 @@ def test_no_notebook_waits_out_a_cell_timeout(book):
 
     A reply lost on the way to the executing client is read only when the cell's
     wait times out: the explorers' cells once took the whole 120 s on a busy
-    machine (see gearlib.widgets._show_figure), which made the build 2 minutes
+    machine (see gearlib.explorers.rendering.show_figure), which made the build 2 minutes
     longer and no error said so.  Our slowest notebook takes about 30 s.
     """
     import yaml
@@ -202,7 +202,8 @@ SCREENSHOTS = BUILD / "screenshots"
 # The API reference adds the module index and, through sphinx.ext.viewcode, a
 # highlighted source page for each public module of gearlib; for a package
 # (gearlib/dynamics/) one for each submodule that defines a name it exports.
-GEARLIB_MODULES = sorted(p.stem for p in (ROOT / "gearlib").glob("*.py") if not p.stem.startswith("_"))
+# The deprecated gearlib.plotting and gearlib.widgets (issue 26) are not documented, so they have no source page.
+GEARLIB_MODULES = sorted(p.stem for p in (ROOT / "gearlib").glob("*.py") if not p.stem.startswith("_") and p.stem not in ("plotting", "widgets"))
 GEARLIB_PACKAGES = sorted(p.parent.name for p in (ROOT / "gearlib").glob("*/__init__.py") if not p.parent.name.startswith("_"))
 
 
@@ -218,9 +219,10 @@ SOURCE_PAGES = (
 )
 # The source pages are one template (sphinx.ext.viewcode) around a highlighted listing, and the
 # links, network and size tests read every one of them. In the browser, two stand for the rest:
-# the longest listing of a module and one a level deeper, in a package (its paths start ../../../).
+# the longest listing of the explorers (gearlib.widgets before issue 26) and one of the dynamics package
+# (both a level deeper, in a package: their paths start ../../../).
 # Opening all 26 took about 80 s of the test run's CPU for nothing those two do not show (issue 13).
-BROWSER_SOURCE_PAGES = ["_modules/gearlib/widgets", "_modules/gearlib/dynamics/periodic"]
+BROWSER_SOURCE_PAGES = ["_modules/gearlib/explorers/base", "_modules/gearlib/dynamics/periodic"]
 BROWSER_PAGES = DOCNAMES + ["search", "genindex", "py-modindex", "_modules/index"] + BROWSER_SOURCE_PAGES
 
 # No failed request and no page error is allowed. The known ones are fixed:
@@ -291,7 +293,7 @@ IMAGES_REPORT = """() => {
 }"""
 
 
-# matplotlib's animation player (to_jshtml), made by gearlib.widgets.Explorer.static_player:
+# matplotlib's animation player (to_jshtml), made by gearlib.explorers.Explorer.static_player:
 # an <img> showing one frame and a range <input> choosing it, in a div.animation.
 PLAYERS_REPORT = """() => [...document.querySelectorAll('.animation')].map(player => {
   const slider = player.querySelector('input.anim-slider'), img = player.querySelector('img');

@@ -274,11 +274,11 @@ def test_the_landing_page_names_the_figures_the_index_does_not_reproduce():
 
 
 def test_run_it_live_describes_every_explorer():
-    """Issue 15: book/live.md says what each explorer of gearlib.widgets does, and how to get the repository."""
-    from gearlib import widgets
+    """Issue 15: book/live.md says what each explorer of gearlib.explorers does, and how to get the repository."""
+    from gearlib import explorers
 
     live = (ROOT / "book" / "live.md").read_text(encoding="utf-8")
-    builders = [name for name in dir(widgets) if name.endswith("_explorer") and callable(getattr(widgets, name))]
+    builders = [name for name in dir(explorers) if name.endswith("_explorer") and callable(getattr(explorers, name))]
     assert builders and all(f"`{name}()`" in live for name in builders), [n for n in builders if f"`{n}()`" not in live]
     assert "{{ repository_url }}" in live and "make lab" in live
 

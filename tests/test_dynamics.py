@@ -366,7 +366,7 @@ def test_flow_chart_loop_goes_back_up():
     import matplotlib
 
     matplotlib.use("Agg")
-    from gearlib.plotting import figure_flow_chart
+    from gearlib.figures import figure_flow_chart
 
     figure = figure_flow_chart()
     loops = [a for a in figure.axes[0].texts if getattr(a, "arrow_patch", None) is not None and a.arrow_patch.get_edgecolor()[0] > 0.5]

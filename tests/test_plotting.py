@@ -1,6 +1,6 @@
-"""The book's figures and the explorers' panels: no text smaller than plotting.FONT_SMALL (issue 15).
+"""The book's figures and the explorers' panels: no text smaller than figures.FONT_SMALL (issue 15).
 
-Each figure function of :mod:`gearlib.plotting` is drawn here with the inputs
+Each figure function of :mod:`gearlib.figures` is drawn here with the inputs
 its chapter gives it (the nasa-baseline case; shorter speed grids), and every
 visible text of the figure (titles, labels, tick labels, legends,
 annotations, contour labels) is measured after a draw.
@@ -18,7 +18,7 @@ import numpy as np  # noqa: E402
 import pytest  # noqa: E402
 from matplotlib.text import Text  # noqa: E402
 
-import gearlib.plotting as gp  # noqa: E402
+import gearlib.figures as gf  # noqa: E402
 from gearlib.case import load_case  # noqa: E402
 from gearlib.dynamics import steady_state  # noqa: E402
 from gearlib.lubrication import lubrication_cycle  # noqa: E402
@@ -73,39 +73,39 @@ def quiet_inputs():
 
 
 FIGURES = {
-    "figure_involute": lambda i: gp.figure_involute(),
-    "figure_roll_angle": lambda i: gp.figure_roll_angle(),
-    "figure_involutes_in_action": lambda i: gp.figure_involutes_in_action(i["pair"]),
-    "figure_tooth_load": lambda i: gp.figure_tooth_load(i["pair"].pinion),
-    "figure_meshing_cycle": lambda i: gp.figure_meshing_cycle(i["pair"]),
-    "figure_sliding_velocity": lambda i: gp.figure_sliding_velocity(i["pair"]),
-    "figure_segment_model": lambda i: gp.figure_segment_model(i["model"]),
-    "figure_fillet_foundation": lambda i: gp.figure_fillet_foundation(i["model"]),
-    "figure_normalized_deformation": lambda i: gp.figure_normalized_deformation(i["cycle"]),
-    "figure_stiffness_comparison": lambda i: gp.figure_stiffness_comparison(i["cycle"], 14e9, 18e9, 3.5355e6 * 175.126835),
-    "figure_stiffness_and_load_sharing": lambda i: gp.figure_stiffness_and_load_sharing(i["cycle"]),
-    "figure_regimes": lambda i: gp.figure_regimes(i["pair"], i["case"].transmitted_load, np.geomspace(100, 30000, 6)),
-    "figure_friction_coefficient": lambda i: gp.figure_friction_coefficient(i["lubs"], "II.17"),
-    "figure_friction_torques": lambda i: gp.figure_friction_torques(i["lubs"][0], "II.19"),
-    "figure_model_schematic": lambda i: gp.figure_model_schematic(),
-    "figure_flow_chart": lambda i: gp.figure_flow_chart(),
-    "figure_mode_shapes": lambda i: gp.figure_mode_shapes(i["system"].modal()),
-    "figure_dynamic_load": lambda i: gp.figure_dynamic_load(i["responses"], i["cycle"]),
-    "figure_dynamic_factor": lambda i: gp.figure_dynamic_factor(i["sweep"], i["system"].modal().critical_speeds),
-    "figure_dynamic_factor compared": lambda i: gp.figure_dynamic_factor(i["sweep"], label="a", compare={"b": (i["sweep"], [])}),
-    "figure_response_surface": lambda i: gp.figure_response_surface(i["sweep"]),
-    "figure_response_contour": lambda i: gp.figure_response_contour(i["sweep"]),
-    "figure_parameter_effect": lambda i: gp.figure_parameter_effect({0.05: i["sweep"], 0.1: i["sweep"]}, "mesh damping ratio", "III.8", "effect of damping"),
-    "figure_comparison": lambda i: gp.figure_comparison(i["sweep"], i["ratings"]),
-    "figure_load_effect": lambda i: gp.figure_load_effect({500 * 4.4482216152605: i["sweep"], 1000 * 4.4482216152605: i["sweep"]}, (3000, 7000)),
+    "figure_involute": lambda i: gf.figure_involute(),
+    "figure_roll_angle": lambda i: gf.figure_roll_angle(),
+    "figure_involutes_in_action": lambda i: gf.figure_involutes_in_action(i["pair"]),
+    "figure_tooth_load": lambda i: gf.figure_tooth_load(i["pair"].pinion),
+    "figure_meshing_cycle": lambda i: gf.figure_meshing_cycle(i["pair"]),
+    "figure_sliding_velocity": lambda i: gf.figure_sliding_velocity(i["pair"]),
+    "figure_segment_model": lambda i: gf.figure_segment_model(i["model"]),
+    "figure_fillet_foundation": lambda i: gf.figure_fillet_foundation(i["model"]),
+    "figure_normalized_deformation": lambda i: gf.figure_normalized_deformation(i["cycle"]),
+    "figure_stiffness_comparison": lambda i: gf.figure_stiffness_comparison(i["cycle"], 14e9, 18e9, 3.5355e6 * 175.126835),
+    "figure_stiffness_and_load_sharing": lambda i: gf.figure_stiffness_and_load_sharing(i["cycle"]),
+    "figure_regimes": lambda i: gf.figure_regimes(i["pair"], i["case"].transmitted_load, np.geomspace(100, 30000, 6)),
+    "figure_friction_coefficient": lambda i: gf.figure_friction_coefficient(i["lubs"], "II.17"),
+    "figure_friction_torques": lambda i: gf.figure_friction_torques(i["lubs"][0], "II.19"),
+    "figure_model_schematic": lambda i: gf.figure_model_schematic(),
+    "figure_flow_chart": lambda i: gf.figure_flow_chart(),
+    "figure_mode_shapes": lambda i: gf.figure_mode_shapes(i["system"].modal()),
+    "figure_dynamic_load": lambda i: gf.figure_dynamic_load(i["responses"], i["cycle"]),
+    "figure_dynamic_factor": lambda i: gf.figure_dynamic_factor(i["sweep"], i["system"].modal().critical_speeds),
+    "figure_dynamic_factor compared": lambda i: gf.figure_dynamic_factor(i["sweep"], label="a", compare={"b": (i["sweep"], [])}),
+    "figure_response_surface": lambda i: gf.figure_response_surface(i["sweep"]),
+    "figure_response_contour": lambda i: gf.figure_response_contour(i["sweep"]),
+    "figure_parameter_effect": lambda i: gf.figure_parameter_effect({0.05: i["sweep"], 0.1: i["sweep"]}, "mesh damping ratio", "III.8", "effect of damping"),
+    "figure_comparison": lambda i: gf.figure_comparison(i["sweep"], i["ratings"]),
+    "figure_load_effect": lambda i: gf.figure_load_effect({500 * 4.4482216152605: i["sweep"], 1000 * 4.4482216152605: i["sweep"]}, (3000, 7000)),
     # the quiet-gears chapter (beyond the report)
-    "figure_quiet_modification": lambda i: gp.figure_quiet_modification(quiet_inputs()["cycle"]),
-    "figure_harris_map": lambda i: gp.figure_harris_map(quiet_inputs()["harris"], quiet_inputs()["rig"].transmitted_load),
-    "figure_relief_dynamic_factor": lambda i: gp.figure_relief_dynamic_factor(quiet_inputs()["sweeps"], (5000, 12000)),
-    "figure_best_relief": lambda i: gp.figure_best_relief(quiet_inputs()["best"]),
-    "figure_contact_ratio_static": lambda i: gp.figure_contact_ratio_static(quiet_inputs()["cycles"]),
-    "figure_contact_ratio_dynamic": lambda i: gp.figure_contact_ratio_dynamic(quiet_inputs()["cr_sweeps"]),
-    "figure_load_effect_with_relief": lambda i: gp.figure_load_effect_with_relief(quiet_inputs()["load_effect"], 1717.0),
+    "figure_quiet_modification": lambda i: gf.figure_quiet_modification(quiet_inputs()["cycle"]),
+    "figure_harris_map": lambda i: gf.figure_harris_map(quiet_inputs()["harris"], quiet_inputs()["rig"].transmitted_load),
+    "figure_relief_dynamic_factor": lambda i: gf.figure_relief_dynamic_factor(quiet_inputs()["sweeps"], (5000, 12000)),
+    "figure_best_relief": lambda i: gf.figure_best_relief(quiet_inputs()["best"]),
+    "figure_contact_ratio_static": lambda i: gf.figure_contact_ratio_static(quiet_inputs()["cycles"]),
+    "figure_contact_ratio_dynamic": lambda i: gf.figure_contact_ratio_dynamic(quiet_inputs()["cr_sweeps"]),
+    "figure_load_effect_with_relief": lambda i: gf.figure_load_effect_with_relief(quiet_inputs()["load_effect"], 1717.0),
 }
 
 
@@ -116,35 +116,53 @@ def test_no_figure_text_is_smaller_than_font_small(inputs, name):
         size, text = smallest_text(figure)
     finally:
         plt.close(figure)
-    assert size >= gp.FONT_SMALL, f"{name}: {text!r} is {size:g} pt, below {gp.FONT_SMALL} pt"
+    assert size >= gf.FONT_SMALL, f"{name}: {text!r} is {size:g} pt, below {gf.FONT_SMALL} pt"
 
 
 @pytest.mark.parametrize("builder", ["geometry", "stiffness", "lubrication", "dynamics", "study", "comparison", "quiet_gears"])
 def test_no_explorer_text_is_smaller_than_font_small(builder):
-    from gearlib import widgets
+    from gearlib import explorers
 
-    explorer = getattr(widgets, f"{builder}_explorer")()
+    explorer = getattr(explorers, f"{builder}_explorer")()
     size, text = smallest_text(explorer.figure)
-    assert size >= gp.FONT_SMALL, f"{builder} explorer: {text!r} is {size:g} pt, below {gp.FONT_SMALL} pt"
+    assert size >= gf.FONT_SMALL, f"{builder} explorer: {text!r} is {size:g} pt, below {gf.FONT_SMALL} pt"
 
 
 def test_high_contact_ratio_figures_draw_three_pairs():
     """Figures II.13 and II.14 for a pair of contact ratio 2.23 (40/40 teeth, 8 DP, 20 deg, addendum 1.35): the
     zones alternate between triple and double contact, and successive pairs each carry load over 2.23 cycles."""
+    from gearlib.figures.geometry import _zones
     from gearlib.geometry import GearPair, SpurGear
     from gearlib.mesh import mesh_cycle
 
     long_addendum = {"addendum_coefficient": 1.35, "dedendum_coefficient": 1.6}
     pair = GearPair(SpurGear.from_diametral_pitch(40, 8, name="pinion", **long_addendum), SpurGear.from_diametral_pitch(40, 8, **long_addendum))
     cycle = mesh_cycle(pair, 4448.0, positions=41)
-    roll, stiffness, load = gp.mesh_cycles_series(cycle, cycles=4)
+    roll, stiffness, load = gf.mesh_cycles_series(cycle, cycles=4)
     assert stiffness.shape == load.shape == (4 + 2, 4 * 41)
     np.testing.assert_allclose(load.sum(axis=0), 4448.0, rtol=1e-12)
     engaged = (stiffness[1] > 0).sum() / 41  # the pair entering in cycle 1: followed through cycles 1, 2 and 3
     assert engaged == pytest.approx(pair.contact_ratio, abs=1.5 / 41)
-    assert [kind for *_, kind in gp._zones(pair)] == ["triple", "double", "triple", "double", "triple"]
-    for figure in (gp.figure_meshing_cycle(pair), gp.figure_stiffness_and_load_sharing(cycle)):
+    assert [kind for *_, kind in _zones(pair)] == ["triple", "double", "triple", "double", "triple"]
+    for figure in (gf.figure_meshing_cycle(pair), gf.figure_stiffness_and_load_sharing(cycle)):
         labels = {text for ax in figure.axes for text in ax.get_legend_handles_labels()[1]}
         assert any("triple" in label for label in labels) or any("pair e" in label for label in labels), labels
-        assert smallest_text(figure)[0] >= gp.FONT_SMALL
+        assert smallest_text(figure)[0] >= gf.FONT_SMALL
         plt.close(figure)
+
+
+@pytest.mark.parametrize("old, new", [("gearlib.plotting", "gearlib.figures"), ("gearlib.widgets", "gearlib.explorers")])
+def test_the_old_modules_still_give_every_name_and_warn(old, new, monkeypatch):
+    """Issue 26: gearlib.plotting and gearlib.widgets became the packages gearlib.figures and
+    gearlib.explorers; the old modules re-export every public name and warn that they moved."""
+    import importlib
+    import sys
+
+    monkeypatch.delitem(sys.modules, old, raising=False)  # import it afresh, so that it warns again
+    with pytest.warns(DeprecationWarning, match=f"{old} is deprecated: import {new} instead") as caught:
+        __import__(old)  # as an import statement does (importlib.import_module would be the importer)
+    module = sys.modules[old]
+    assert caught[0].filename == __file__  # stacklevel=2: the warning names the line that imported it
+    package = importlib.import_module(new)
+    assert list(module.__all__) == list(package.__all__)
+    assert all(getattr(module, name) is getattr(package, name) for name in package.__all__)

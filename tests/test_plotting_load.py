@@ -16,7 +16,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 import pytest  # noqa: E402
 
-import gearlib.plotting as gp  # noqa: E402
+import gearlib.figures as gf  # noqa: E402
 from gearlib.case import load_case  # noqa: E402
 from gearlib.study import highest_load_positions, load_effect, parameter_study  # noqa: E402
 
@@ -32,7 +32,7 @@ def loads():
 
 def test_plotted_points_are_the_sweep_maxima(loads):
     speeds = (3000, 5500, 7000)
-    figure = gp.figure_load_effect(loads, speeds)
+    figure = gf.figure_load_effect(loads, speeds)
     try:
         lines = {line.get_label(): line for line in figure.axes[0].get_lines()}
         checked_down = 0
@@ -75,7 +75,7 @@ def test_highest_load_positions_number_the_mesh_cycle(loads):
 
 def test_contour_marks_the_double_contact_zone(loads):
     case = load_case("nasa-baseline")
-    figure = gp.figure_response_contour(loads[1000 * LBF], case.pair)
+    figure = gf.figure_response_contour(loads[1000 * LBF], case.pair)
     try:
         marks = [t.get_text() for t in figure.axes[0].texts]
         assert {"A", "B", "C"} <= set(marks)

@@ -375,7 +375,7 @@ def test_compare_systems_and_figure(report, computed):
     import matplotlib
 
     matplotlib.use("Agg")
-    from gearlib.plotting import figure_dynamic_factor
+    from gearlib.figures import figure_dynamic_factor
     from gearlib.study import compare_systems
 
     speeds = np.linspace(5000, 9000, 17)

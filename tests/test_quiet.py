@@ -138,7 +138,7 @@ def test_relief_load_effect_rows(rig):
 
 @pytest.fixture(scope="module")
 def explorer():
-    from gearlib.widgets import quiet_gears_explorer
+    from gearlib.explorers import quiet_gears_explorer
 
     return quiet_gears_explorer()
 

@@ -1,6 +1,6 @@
 """Robustness of every ipywidgets explorer: corners of the slider ranges and random points.
 
-Each of the seven explorers of :mod:`gearlib.widgets` is driven, with no
+Each of the seven explorers of :mod:`gearlib.explorers` is driven, with no
 kernel, through
 
 * its *corners*. With its dropdowns / toggles at their defaults: all
@@ -50,18 +50,19 @@ import pytest  # noqa: E402
 from hypothesis import HealthCheck, given, settings  # noqa: E402
 from hypothesis import strategies as st  # noqa: E402
 
-from gearlib import widgets  # noqa: E402
+from gearlib import explorers  # noqa: E402
+from gearlib.geometry import max_root_fillet_radius  # noqa: E402
 
 # Build arguments; the sweeps get few speeds so that each state takes well under a second.
 POINTS = 12
 BUILDERS = {
-    "geometry": lambda: widgets.geometry_explorer(),
-    "stiffness": lambda: widgets.stiffness_explorer(),
-    "lubrication": lambda: widgets.lubrication_explorer(),
-    "dynamics": lambda: widgets.dynamics_explorer(),
-    "study": lambda: widgets.study_explorer(points=POINTS),
-    "comparison": lambda: widgets.comparison_explorer(points=POINTS),
-    "quiet_gears": lambda: widgets.quiet_gears_explorer(),
+    "geometry": lambda: explorers.geometry_explorer(),
+    "stiffness": lambda: explorers.stiffness_explorer(),
+    "lubrication": lambda: explorers.lubrication_explorer(),
+    "dynamics": lambda: explorers.dynamics_explorer(),
+    "study": lambda: explorers.study_explorer(points=POINTS),
+    "comparison": lambda: explorers.comparison_explorer(points=POINTS),
+    "quiet_gears": lambda: explorers.quiet_gears_explorer(),
 }
 # Corner states per explorer (see corner_states): geometry 2 + 2*8 with diametral pitch, and
 # 1 + 2 + 2 (pitch) with module; lubrication 2 + 2*5 with its default model, 1 + 2 for each of the
@@ -299,13 +300,13 @@ def test_ranges_are_read_from_every_control(built):
 
 def test_study_parameter_sets_the_value_range(built):
     """The study's value slider has its parameter's range, from the start and after each choice."""
-    fresh = widgets.study_explorer(points=4)
-    description, lo, hi, step, _ = widgets.STUDY_SLIDERS[fresh.controls["parameter"].value]
+    fresh = explorers.study_explorer(points=4)
+    description, lo, hi, step, _ = explorers.STUDY_SLIDERS[fresh.controls["parameter"].value]
     assert controls_and_ranges(fresh)["value"] == ("float", lo, hi, step)
     assert fresh.controls["value"].description == description
     plt.close(fresh.figure)
     explorer, defaults = built["study"]
-    for parameter, (description, lo, hi, step, _) in widgets.STUDY_SLIDERS.items():
+    for parameter, (description, lo, hi, step, _) in explorers.STUDY_SLIDERS.items():
         set_state(explorer, defaults, {"parameter": parameter})
         assert controls_and_ranges(explorer)["value"] == ("float", lo, hi, step)
         assert explorer.controls["value"].description == description
@@ -365,7 +366,7 @@ def test_stiffness_explorer_gives_a_result_at_every_pressure_angle(built):
 
     def check_fillet(cycle, angle, asked, said_it_does_not_fit):
         fillet = cycle.pair.pinion.fillet_radius / cycle.pair.module
-        largest = float(widgets.max_root_fillet_radius(1.0, np.radians(angle), 1.25))
+        largest = float(max_root_fillet_radius(1.0, np.radians(angle), 1.25))
         assert fillet == pytest.approx(min(asked, largest), rel=1e-12)
         assert said_it_does_not_fit == (asked > largest), (angle, asked, largest)
 

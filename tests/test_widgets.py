@@ -1,4 +1,4 @@
-"""Tests of gearlib.widgets: drive the sliders with no kernel and read the handles."""
+"""Tests of gearlib.explorers: drive the sliders with no kernel and read the handles."""
 
 import matplotlib
 
@@ -10,7 +10,7 @@ from hypothesis import given, settings  # noqa: E402
 from hypothesis import strategies as st  # noqa: E402
 
 from gearlib.geometry import INCH  # noqa: E402
-from gearlib.widgets import PITCH_SYSTEMS, geometry_explorer  # noqa: E402
+from gearlib.explorers import PITCH_SYSTEMS, geometry_explorer  # noqa: E402
 
 
 @pytest.fixture(scope="module")
@@ -89,7 +89,7 @@ def test_every_slider_combination_draws_or_explains(explorer, data):
 
 @pytest.fixture(scope="module")
 def stiffness():
-    from gearlib.widgets import stiffness_explorer
+    from gearlib.explorers import stiffness_explorer
 
     return stiffness_explorer()
 
@@ -133,7 +133,7 @@ def test_stiffness_explorer_draws_or_explains(stiffness, data):
 
 @pytest.fixture(scope="module")
 def lubrication():
-    from gearlib.widgets import lubrication_explorer
+    from gearlib.explorers import lubrication_explorer
 
     return lubrication_explorer()
 
@@ -167,7 +167,7 @@ def test_lubrication_explorer_draws_or_explains(lubrication, data):
 
 @pytest.fixture(scope="module")
 def dynamics():
-    from gearlib.widgets import dynamics_explorer
+    from gearlib.explorers import dynamics_explorer
 
     return dynamics_explorer()
 
@@ -237,7 +237,7 @@ def test_a_refinement_is_dropped_when_newer_values_wait(dynamics):
 
 
 def test_study_explorer_sweeps_live():
-    from gearlib.widgets import study_explorer
+    from gearlib.explorers import study_explorer
 
     explorer = study_explorer(points=30)
     assert explorer.message == "" and explorer.sweep.speed_rpm.size == 30
@@ -251,7 +251,7 @@ def test_study_explorer_sweeps_live():
 
 
 def test_comparison_explorer_redraws():
-    from gearlib.widgets import comparison_explorer
+    from gearlib.explorers import comparison_explorer
 
     explorer = comparison_explorer(points=30)
     assert explorer.message == ""
@@ -346,7 +346,7 @@ LBF = 4.4482216152605
 
 @pytest.fixture(scope="module")
 def study():
-    from gearlib.widgets import study_explorer
+    from gearlib.explorers import study_explorer
 
     return study_explorer(points=8)
 
@@ -380,7 +380,7 @@ def test_study_dropdown_clamps_a_base_value_outside_the_slider():
     import dataclasses
 
     from gearlib.case import load_case
-    from gearlib.widgets import STUDY_SLIDERS, study_explorer
+    from gearlib.explorers import STUDY_SLIDERS, study_explorer
 
     heavy = dataclasses.replace(load_case("nasa-baseline"), transmitted_load=20000 * LBF)
     explorer = study_explorer(heavy, points=4)
@@ -423,7 +423,7 @@ def readout_and_status_states(explorer):
 
 
 def test_a_slow_explorer_shows_that_it_computes(damping_study):
-    from gearlib.widgets import BUSY_READOUT, BUSY_STATUS
+    from gearlib.explorers import BUSY_READOUT, BUSY_STATUS
 
     seen = readout_and_status_states(damping_study)
     damping_study.controls["value"].value = 0.12
@@ -431,15 +431,16 @@ def test_a_slow_explorer_shows_that_it_computes(damping_study):
     assert not seen["readout"][-1].startswith(BUSY_READOUT) and "main resonance" in seen["readout"][-1]
     # computing (dimmed), drawn with the branch swept up; then the branch swept down (a refinement), drawn
     refining = f"<span class='gearlib-computing' style='color:#555'>&#8987; {damping_study.refine_status}</span>"
-    assert seen["status"] == [BUSY_STATUS + widgets_module().BUSY_STYLE, "", refining, ""]
+    assert seen["status"] == [BUSY_STATUS + explorer_base().BUSY_STYLE, "", refining, ""]
     assert "sweeping" in seen["readout"][-2] and "sweeping" not in seen["readout"][-1] and damping_study.sweep.direction == "both"
-    assert not damping_study.busy and widgets_module().BUSY_CLASS not in damping_study.output._dom_classes
+    assert not damping_study.busy and explorer_base().BUSY_CLASS not in damping_study.output._dom_classes
 
 
-def widgets_module():
-    from gearlib import widgets
+def explorer_base():
+    """The module of the Explorer base class, whose globals the explorers' redraws use."""
+    from gearlib.explorers import base
 
-    return widgets
+    return base
 
 
 def test_a_fast_explorer_shows_busy_only_after_a_slow_redraw(explorer):
@@ -449,7 +450,7 @@ def test_a_fast_explorer_shows_busy_only_after_a_slow_redraw(explorer):
     assert seen["status"] == []
     explorer.last_seconds = 1.0  # as if the last redraw had taken a second
     explorer.controls["speed"].value = 1000.0
-    assert seen["status"][0].startswith(widgets_module().BUSY_STATUS) and seen["status"][-1] == ""
+    assert seen["status"][0].startswith(explorer_base().BUSY_STATUS) and seen["status"][-1] == ""
 
 
 def test_values_that_come_while_computing_are_coalesced(damping_study):
@@ -488,7 +489,7 @@ def test_a_deferred_redraw_computes_only_the_latest_values(damping_study):
         assert len(jobs) == 1 and damping_study.busy and damping_study.computations == computations
         jobs.pop()()
     finally:
-        damping_study.dispatch = widgets_module().run_in_thread_from_browser
+        damping_study.dispatch = explorer_base().run_in_thread_from_browser
     assert damping_study.computations == computations + 1 and not damping_study.busy
     assert damping_study.sweep.label == "mesh_damping_ratio = 0.18"
 
@@ -498,7 +499,7 @@ def test_a_change_from_the_browser_computes_in_a_worker_thread(damping_study, mo
     import threading
     import time
 
-    w = widgets_module()
+    w = explorer_base()
     release = threading.Event()
     computed = []
     compute = damping_study.compute
@@ -542,7 +543,7 @@ def test_an_unexpected_error_leaves_the_explorer_usable(damping_study):
 
 
 def test_comparison_accuracy_grades_solve_nothing():
-    from gearlib.widgets import comparison_explorer
+    from gearlib.explorers import comparison_explorer
 
     explorer = comparison_explorer(points=6)
     explorer.controls["agma_quality"].value = 7
@@ -578,12 +579,12 @@ def _image(explorer):
 
 @pytest.mark.parametrize("builder", ["geometry", "stiffness", "lubrication", "dynamics"])
 def test_a_redrawn_figure_equals_a_new_explorers(builder):
-    """The panels keep their ticks between redraws (widgets._clear_keeping_ticks, issue 13);
+    """The panels keep their ticks between redraws (gearlib.explorers.rendering.clear_keeping_ticks, issue 13);
     after the sliders went to their ends and a combination that cannot be made, the image is
     pixel for pixel that of a new explorer built with the same values."""
-    from gearlib import widgets
+    from gearlib import explorers
 
-    build = getattr(widgets, f"{builder}_explorer")
+    build = getattr(explorers, f"{builder}_explorer")
     moved = build()
     sliders = {k: c for k, c in moved.controls.items() if hasattr(c, "max") and isinstance(c.value, (int, float))}
     start = moved.values()
@@ -615,10 +616,10 @@ def test_save_buttons_write_the_figure_and_its_curves(builder, tmp_path, monkeyp
     import matplotlib.image as mpimg
     import pandas as pd
 
-    from gearlib import widgets
+    from gearlib import explorers
 
     monkeypatch.chdir(tmp_path)
-    explorer = getattr(widgets, f"{builder}_explorer")()
+    explorer = getattr(explorers, f"{builder}_explorer")()
     png, csv, saved = explorer.save_buttons.children
     png.click()
     png.click()
@@ -634,9 +635,9 @@ def test_save_buttons_write_the_figure_and_its_curves(builder, tmp_path, monkeyp
 
 
 def test_a_save_that_cannot_write_says_so(tmp_path):
-    from gearlib import widgets
+    from gearlib import explorers
 
-    explorer = widgets.geometry_explorer()
+    explorer = explorers.geometry_explorer()
     png, _, saved = explorer.save_buttons.children
     explorer.save_png = lambda: (_ for _ in ()).throw(PermissionError(13, "Permission denied", str(tmp_path)))
     explorer.save_buttons = explorer._save_buttons()
@@ -651,17 +652,18 @@ def test_the_figure_goes_into_the_output_as_its_state_never_through_a_display(mo
     A ``with output: display(...)`` sets the widget's ``msg_id``; nbclient, executing the
     book, then sends the widget's state back on the shell channel while it waits there
     for the cell's reply, and on a busy machine the reply was read only at the 120 s
-    cell timeout (see gearlib.widgets._show_figure).
+    cell timeout (see gearlib.explorers.rendering.show_figure).
     """
     import IPython
     import ipywidgets as w
 
-    module = widgets_module()
+    from gearlib.explorers.rendering import show_figure
+
     output = w.Output()
     captured = []
     output.observe(lambda change: captured.append(change["new"]), names="msg_id")
     monkeypatch.setattr(IPython, "get_ipython", lambda: object())  # "in a kernel"
-    module._show_figure(output, b"\x89PNG fake")
+    show_figure(output, b"\x89PNG fake")
     (shown,) = output.outputs
     assert shown["output_type"] == "display_data" and shown["data"]["image/png"] == "iVBORyBmYWtl"
     assert captured == [] and output.msg_id == ""
@@ -673,7 +675,7 @@ def test_encode_png_keeps_every_pixel():
 
     import matplotlib.image as mpimg
 
-    from gearlib.widgets import encode_png
+    from gearlib.explorers import encode_png
 
     rgba = np.random.default_rng(0).integers(0, 256, size=(7, 5, 4), dtype=np.uint8)
     decoded = mpimg.imread(io.BytesIO(encode_png(rgba, 1)))
@@ -684,7 +686,7 @@ def test_deferred_collection_restores_the_collector():
     """Issue 13: the collector is off inside nested deferrals and on again after the last; off stays off."""
     import gc
 
-    from gearlib.widgets import _DeferredCollection
+    from gearlib.explorers.base import _DeferredCollection
 
     deferred = _DeferredCollection()
     was = gc.isenabled()
