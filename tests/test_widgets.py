@@ -579,7 +579,7 @@ def _image(explorer):
 
 @pytest.mark.parametrize("builder", ["geometry", "stiffness", "lubrication", "dynamics"])
 def test_a_redrawn_figure_equals_a_new_explorers(builder):
-    """The panels keep their ticks between redraws (gearlib.explorers.rendering.clear_keeping_ticks, issue 13);
+    """An explorer updates its figure in place or draws it anew (issues 13, 26);
     after the sliders went to their ends and a combination that cannot be made, the image is
     pixel for pixel that of a new explorer built with the same values."""
     from gearlib import explorers

@@ -24,7 +24,7 @@ sweeps remember them (:class:`SweepingExplorer`).  Time them with
 ``benchmarks/bench_widgets.py``.
 """
 
-from .rendering import show_figure, LIVE_PNG_COMPRESSION, clear_keeping_ticks, measured_once, agg_canvas, encode_png, StaticPlayer
+from .rendering import show_figure, LIVE_PNG_COMPRESSION, agg_canvas, encode_png, StaticPlayer
 from .base import (run_in_thread_from_browser, LRU, notes_html, SLIDER_STYLE, SLIDER_LAYOUT, make_slider, speed_range_slider, BUSY_SECONDS,
                    BUSY_STATUS, BUSY_READOUT, BUSY_CLASS, BUSY_STYLE, EXPLORER_CLASS, RANGE_CLASS, EXPLORER_STYLE, LIVE_RC, Explorer,
                    two_columns, SolverCall, SweepingExplorer)
@@ -39,8 +39,6 @@ from .quiet import QuietGearsExplorer, quiet_gears_explorer
 __all__ = [
     "show_figure",
     "LIVE_PNG_COMPRESSION",
-    "clear_keeping_ticks",
-    "measured_once",
     "agg_canvas",
     "encode_png",
     "StaticPlayer",

@@ -31,7 +31,7 @@ import numpy as np
 
 from .. import figures
 from ..geometry import GearInputError, GeometryWarning
-from .rendering import LIVE_PNG_COMPRESSION, StaticPlayer, agg_canvas, clear_keeping_ticks, encode_png, measured_once, show_figure
+from .rendering import LIVE_PNG_COMPRESSION, StaticPlayer, agg_canvas, encode_png, show_figure
 
 __all__ = [
     "run_in_thread_from_browser", "LRU", "notes_html", "SLIDER_STYLE", "SLIDER_LAYOUT", "make_slider",
@@ -275,6 +275,7 @@ class Explorer:
     axes: dict
     name = "explorer"  # for the files it saves: geometry-1.png, ...
     may_be_slow = False  # True where a redraw solves the dynamics (seconds under load)
+    draws_in_place = False  # True where draw() updates artists built at the first drawing instead of drawing on cleared panels
 
     def _finish(self, figure, layout_rows) -> None:
         self.figure = figure
@@ -292,6 +293,11 @@ class Explorer:
         self._latest = None  # the values waiting to be computed, or None
         self._state_lock = threading.Lock()  # guards _busy and _latest
         self._show_output = True  # False while static_player draws its frames
+        self._message_texts = {}  # panel -> its message text (_show_message)
+        self._hidden_by_message = []  # the artists a message hides
+        with plt.rc_context(LIVE_RC):  # the panels' titles at a fixed height from the first drawing
+            for ax in self.axes.values():
+                ax.clear()
         for control in self.controls.values():
             control.observe(self._on_change, names="value")
         if self.may_be_slow:
@@ -573,36 +579,66 @@ class Explorer:
     def _show(self, result, message: str, count: bool = True) -> None:
         """Draw ``result``, or ``message`` when there is none, and update the readout.
 
-        The panels are cleared with :func:`~gearlib.explorers.clear_keeping_ticks`, and titles
-        are drawn at a fixed height (``axes.titley``): matplotlib's automatic
-        title placement measures every tick label of the panel at each draw.
-        Both keep the drawing as it was and save about a third of a redraw.
-        ``count`` adds the drawing to :attr:`redraws` (a refinement's does not).
+        An explorer that draws in place (:attr:`draws_in_place`) builds its
+        artists at its first drawing and then updates their data, texts and
+        limits (:meth:`draw`); a message hides them and shows one text per
+        panel instead (:meth:`_show_message`), and the next result shows
+        them again.  Other explorers' panels are cleared and drawn anew.
+        Titles are drawn at a fixed height (``axes.titley``, :data:`LIVE_RC`):
+        matplotlib's automatic title placement measures every tick label of
+        the panel at each draw.  ``count`` adds the drawing to
+        :attr:`redraws` (a refinement's does not).
         """
         with plt.rc_context(LIVE_RC):
-            for ax in self.axes.values():
-                clear_keeping_ticks(ax)
+            if not self.draws_in_place:
+                for ax in self.axes.values():
+                    ax.clear()
             self.result, self.message = result, message
             if result is None:
                 self.readout.value = f"<p style='color:#b00020'><b>No valid gear pair:</b> {html.escape(self.message)}</p>"
-                for ax in self.axes.values():
-                    ax.text(0.5, 0.5, "no valid gear pair:\n" + _wrap(self.message), ha="center", va="center", transform=ax.transAxes, color="#b00020", fontsize=figures.FONT_SMALL)
-                    ax.set_axis_off()
+                self._show_message("no valid gear pair:\n" + _wrap(self.message))
             else:
-                for ax in self.axes.values():
-                    ax.set_axis_on()
+                self._show_message(None)
                 self.readout.value = self.draw(result)
         self.redraws += count
         if self._show_output:
             self._publish()
+
+    def _show_message(self, text: str | None) -> None:
+        """Show ``text`` alone in every panel, or (``None``) take the message down and show the drawing again.
+
+        The message is one text per panel, made once; the panel's other
+        artists (and its axis, spines and background) are hidden while it
+        shows, and exactly those are shown again after it.
+        """
+        if text is None:
+            for artist in self._hidden_by_message:
+                artist.set_visible(True)
+            self._hidden_by_message = []
+            for ax, note in self._message_texts.items():
+                note.set_visible(False)
+                ax.set_axis_on()
+            return
+        for ax in self.axes.values():
+            note = self._message_texts.get(ax)
+            if note is None or note.axes is not ax:  # (a cleared panel lost it)
+                note = ax.text(0.5, 0.5, "", ha="center", va="center", transform=ax.transAxes, color="#b00020",
+                               fontsize=figures.FONT_SMALL)
+                self._message_texts[ax] = note
+            hidden = [a for a in ax.get_children() if a is not note and a.get_visible() and a not in (ax.xaxis, ax.yaxis, ax.patch)
+                      and a not in ax.spines.values()]
+            for artist in hidden:
+                artist.set_visible(False)
+            self._hidden_by_message += hidden
+            note.set_text(text)
+            note.set_visible(True)
+            ax.set_axis_off()
 
     def render_png(self) -> bytes:
         """The figure as the PNG the explorer shows (at the figure's resolution, its own fixed margins).
 
         Drawn once by Agg, without ``bbox_inches="tight"`` (which Jupyter's
         inline display of a figure uses, and which draws the figure twice),
-        each axis placing its ticks and each legend measuring itself once
-        (:func:`~gearlib.explorers.measured_once`),
         and encoded by :func:`~gearlib.explorers.encode_png` at zlib level
         :data:`~gearlib.explorers.LIVE_PNG_COMPRESSION`: a live image is shown once, and
         matplotlib's encoder (Pillow's, which tries five row filters and
@@ -610,7 +646,7 @@ class Explorer:
         The garbage collector waits meanwhile (:class:`_DeferredCollection`).
         """
         canvas = agg_canvas(self.figure)
-        with _COLLECTION_DEFERRED, measured_once(self.figure):
+        with _COLLECTION_DEFERRED:
             canvas.draw()
         return encode_png(np.asarray(canvas.buffer_rgba()), LIVE_PNG_COMPRESSION)
 

@@ -11,7 +11,6 @@ import numpy as np
 from .. import figures
 from ..geometry import INCH, GearPair, SpurGear
 from .base import SLIDER_LAYOUT, SLIDER_STYLE, Explorer, make_slider, notes_html, two_columns
-from .rendering import clear_keeping_ticks
 
 __all__ = ["LubricationExplorer", "lubrication_explorer"]
 
@@ -83,7 +82,7 @@ class LubricationExplorer(Explorer):
 
     def draw(self, result) -> str:
         lub, validity_notes = result
-        clear_keeping_ticks(self._twin)  # cheaper than a new twinx, whose ticks the draw would build anew
+        self._twin.clear()
         figures.draw_friction_along_path(self.axes["friction"], lub)
         self.axes["friction"].set_ylim(0, max(0.12, float(lub.friction_coefficient.max()) * 1.15))
         figures.draw_film_along_path(self.axes["film"], lub, twin=self._twin)
