@@ -144,5 +144,24 @@ def test_no_module_outside_a_package_imports_its_private_names():
     assert not offences, offences
     core = ["geometry", "stiffness", "mesh", "modification", "lubrication", "shafts", "modal", "study", "ratings", "quiet"]
     for name in core:
-        text = (root / f"{name}.py").read_text(encoding="utf-8")
-        assert "from .plotting" not in text and "from .widgets" not in text, name
+        module = root / f"{name}.py"
+        for path in [module] if module.exists() else sorted((root / name).glob("*.py")):  # a module, or a package's rooms
+            text = path.read_text(encoding="utf-8")
+            assert not any(f"from {dots}{layer}" in text for dots in (".", "..") for layer in ("plotting", "widgets")), path
+
+
+@pytest.mark.parametrize("package", ["geometry", "study"])
+def test_no_room_of_a_split_package_imports_a_private_name(package):
+    """Issue 26: gearlib.geometry and gearlib.study are packages split at their seams; what one room uses of another
+    is public and documented, so no room imports a private name (a leading underscore) from a sibling or from
+    another gearlib module."""
+    import ast
+    from pathlib import Path
+
+    offences = []
+    for path in sorted((Path(__file__).resolve().parents[1] / "gearlib" / package).glob("*.py")):
+        for node in ast.walk(ast.parse(path.read_text(encoding="utf-8"))):
+            if isinstance(node, ast.ImportFrom) and node.level >= 1:
+                offences += [f"{path.name}: from {'.' * node.level}{node.module or ''} import {a.name}" for a in node.names
+                             if a.name.startswith("_")]
+    assert not offences, offences

@@ -459,13 +459,13 @@ def test_a_recorded_motion_that_keeps_growing_is_no_attractor():
 
 def test_a_sweep_takes_a_search_stopped_at_its_work_cap_for_a_motion_that_has_not_settled(relieved, monkeypatch):
     """Issue 25: a nearly undamped mesh settles slowly, if at all; the attractor search then stopped at its work cap
-    and the whole run failed, advising gearlib.dynamics constants no case key sets.  A sweep (study._attractor) now
+    and the whole run failed, advising gearlib.dynamics constants no case key sets.  A sweep (study.branches.attractor_of) now
     takes it for what it is: response_type "not settled", no attractor, its numbers the unstable orbit's."""
-    from gearlib.study import _attractor
+    from gearlib.study.branches import attractor_of
 
     orbit = unstable_orbit(relieved, BAND_SPEED)
     monkeypatch.setattr(dynamics, "MAX_SUBSTEP_EVALUATIONS", 5_000)
-    response = _attractor(relieved, orbit, None, {})
+    response = attractor_of(relieved, orbit, None, {})
     assert response.response_type == "not settled" and not response.attracting and not response.periodic
     assert response.dynamic_factor == orbit.dynamic_factor and response.period_multiple >= 1
     assert response.motion_summary().startswith("not settled: no attractor found in")

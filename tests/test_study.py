@@ -89,9 +89,22 @@ def test_sweep_equals_single_speed_solves(system):
     np.testing.assert_allclose(swept.dynamic_factor, single, rtol=1e-8)
 
 
-def test_interrupted_sweep_returns_what_is_done(system, monkeypatch):
-    import gearlib.study as study
+def _patch_in_every_room(monkeypatch, name, replacement):
+    """Set ``name`` to ``replacement(real)`` in every room of gearlib.study that reads it (the solver functions
+    each room imports from gearlib.dynamics): a patch on the package alone would not reach the code."""
+    import gearlib.study.branches
+    import gearlib.study.seeded
+    import gearlib.study.sweep
 
+    patched = 0
+    for room in (gearlib.study.sweep, gearlib.study.branches, gearlib.study.seeded):
+        if hasattr(room, name):
+            monkeypatch.setattr(room, name, replacement(getattr(room, name)))
+            patched += 1
+    assert patched, name
+
+
+def test_interrupted_sweep_returns_what_is_done(system, monkeypatch):
     calls = {"n": 0}
 
     def interrupting(real):
@@ -103,10 +116,10 @@ def test_interrupted_sweep_returns_what_is_done(system, monkeypatch):
         return solve
 
     # both ways a sweep solves a speed: steady_state, and the substep solve where the batched linear one did not hold
-    monkeypatch.setattr(study, "steady_state", interrupting(study.steady_state))
-    monkeypatch.setattr(study, "substep_steady_state", interrupting(study.substep_steady_state))
+    _patch_in_every_room(monkeypatch, "steady_state", interrupting)
+    _patch_in_every_room(monkeypatch, "substep_steady_state", interrupting)
     # every speed through steady_state (not the batched linear solve), so the 4th call interrupts
-    monkeypatch.setattr(study, "linear_steady_states", lambda system, speeds, substeps=None: [None] * len(speeds))
+    _patch_in_every_room(monkeypatch, "linear_steady_states", lambda real: lambda system, speeds, substeps=None: [None] * len(speeds))
     result = speed_sweep(system, np.linspace(1000, 5000, 10))
     assert not result.complete
     # 3 solves; a continuation between two speeds may take more than one step (its own step size),
@@ -274,9 +287,9 @@ def two_way(system):
 
 def test_the_second_branch_takes_the_first_only_where_it_follows_it(system, two_way, monkeypatch):
     """Issue 13: a two-way sweep's downward branch reuses the upward orbit where continuing back
-    reaches it (study._FirstBranch).  It equals the downward branch solved alone, to 1e-8, at every
+    reaches it (study.sweep._FirstBranch).  It equals the downward branch solved alone, to 1e-8, at every
     speed where that one is periodic (the band's ends included), with fewer solves."""
-    import gearlib.study as study_module
+    from gearlib.study import sweep_stages
 
     speeds = two_way.speed_rpm
     solves = []
@@ -287,14 +300,14 @@ def test_the_second_branch_takes_the_first_only_where_it_follows_it(system, two_
             return solve(*args, **kwargs)
         return counted
 
-    monkeypatch.setattr(study_module, "steady_state", counting(study_module.steady_state))
-    monkeypatch.setattr(study_module, "substep_steady_state", counting(study_module.substep_steady_state))
+    _patch_in_every_room(monkeypatch, "steady_state", counting)
+    _patch_in_every_room(monkeypatch, "substep_steady_state", counting)
 
     def solved(direction):
         solves.clear()
         if direction != "both":
             return speed_sweep(system, speeds, direction=direction), len(solves)
-        stages = study_module.sweep_stages(system, speeds, direction=direction)
+        stages = sweep_stages(system, speeds, direction=direction)
         next(stages)
         result = next(stages)  # the two continuations, before the seeded search for further branches
         return result, len(solves)
@@ -440,8 +453,8 @@ def test_the_envelope_does_not_depend_on_the_grid_or_the_range(system, damping_r
     fine grid's (401 speeds) at every speed they share, to the solver's tolerance, for mesh damping ratios
     0.02-0.20.  At 0.02-0.03 the model holds several coexisting period-k and non-periodic attractors below
     4000 rpm, reached through chains of folds and period doublings: this holds because every fold, join
-    and loss of stability is located (study.MIN_CONTINUATION_STEP, JOIN_STEP), landings and entries are
-    sought at lattice speeds (study.LANDING_LATTICE, CARRY_SPACING), and the start off an unstable orbit
+    and loss of stability is located (study.branches.MIN_CONTINUATION_STEP, JOIN_STEP), landings and entries are
+    sought at lattice speeds (study.branches.LANDING_LATTICE, CARRY_SPACING), and the start off an unstable orbit
     is rounded (dynamics.attractor.STEP_OFF_QUANTUM), so that no result depends on the path to it."""
     damped = dataclasses.replace(system, mesh_damping_ratio=damping_ratio)
     fine = speed_sweep(damped, FINE_GRID)
@@ -449,7 +462,7 @@ def test_the_envelope_does_not_depend_on_the_grid_or_the_range(system, damping_r
                    FINE_GRID[(FINE_GRID >= 5000) & (FINE_GRID <= 9000)]):
         other = speed_sweep(damped, speeds)
         shared = np.isin(FINE_GRID, speeds)
-        # a recorded envelope (no periodic orbit stable there) is a sample of its attractor: study.RECORDED_ENVELOPE_TOLERANCE
+        # a recorded envelope (no periodic orbit stable there) is a sample of its attractor: study.seeded.RECORDED_ENVELOPE_TOLERANCE
         recorded = (other.response_type == "not periodic") | (fine.response_type[shared] == "not periodic")
         tolerance = np.where(recorded, RECORDED_ENVELOPE_TOLERANCE, 1e-6)
         difference = np.abs(other.dynamic_factor - fine.dynamic_factor[shared])
@@ -478,12 +491,12 @@ def test_every_branch_reports_the_speeds_asked_for(system):
 @given(good=st.floats(1000.0, 1234.0), bad=st.floats(1234.6, 1300.0))
 @settings(max_examples=50, deadline=None)
 def test_a_branch_end_placed_on_the_lattice_does_not_depend_on_its_bracket(good, bad):
-    """study._lattice_edge places where a property ends (a fold, a loss of stability) on the lattice
+    """study.branches._lattice_edge places where a property ends (a fold, a loss of stability) on the lattice
     LANDING_LATTICE**k rpm: whatever bracket the continuation found it in, the same lattice speed (the last where
     it holds), in about log2 of the lattice speeds between probes."""
     from types import SimpleNamespace
 
-    from gearlib.study import LANDING_LATTICE, _lattice_edge
+    from gearlib.study.branches import LANDING_LATTICE, _lattice_edge
 
     edge = 1234.5678
     probes = []
