@@ -196,8 +196,8 @@ from .contact import BACK_SIDE, CONTACT, SEPARATED, X  # noqa: E402
 from .system import (GearSystem, MeshStiffnessCurve, equivalent_mass, friction_factors, mesh_damping, pair_friction_factors,  # noqa: E402
                      shaft_damping, state_scales, static_state)
 from .response import DynamicResponse  # noqa: E402
-from .propagation import WorkCapError, _one_blas_thread, linear_steady_states, one_blas_thread  # noqa: E402
-from .periodic import ConvergenceWarning, _solve_or_least_squares, steady_state, substep_steady_state  # noqa: E402
+from .propagation import WorkCapError, linear_steady_states, one_blas_thread  # noqa: E402
+from .periodic import ConvergenceWarning, steady_state, substep_steady_state  # noqa: E402
 from .reference import ReferenceMotion, reference_motion, reference_response  # noqa: E402
 from .attractor import (BifurcationDiagram, attractor_response, bifurcation_diagram, bifurcation_type, loaded_pairs,  # noqa: E402
                         periodic_orbit)

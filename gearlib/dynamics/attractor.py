@@ -41,14 +41,14 @@ import numpy as np
 from numba import njit
 
 from .. import dynamics  # the package: its module settings are read at call time
-from .contact import X, static_contact
-from .kernel import _pair_force, period_map, shoot, spectral_radius_bound
-from .periodic import (LINE_SEARCH_HALVINGS, MULTIPLIER_BOUND_MARGIN, MULTIPLIER_BOUND_SQUARINGS, ConvergenceWarning, _accepted_residual,
-                       _largest_multiplier, _rescaled, steady_state)
-from .propagation import (SWITCH_REFINEMENTS, _contiguous_pair_laws, _one_blas_thread, _period_raw, _Propagators, _recording_of,
-                          _WorkCapReached, WorkCapError)
-from .response import NOT_PERIODIC, UNBOUNDED, DynamicResponse, _response
-from .system import GearSystem, _load_scaled, _scale, _static_state
+from .contact import X, pair_force, static_contact
+from .kernel import period_map, shoot, spectral_radius_bound
+from .periodic import (LINE_SEARCH_HALVINGS, MULTIPLIER_BOUND_MARGIN, MULTIPLIER_BOUND_SQUARINGS, ConvergenceWarning, accepted_residual,
+                       largest_floquet_multiplier, rescaled, steady_state)
+from .propagation import (SWITCH_REFINEMENTS, Propagators, WorkCapError, WorkCapReached, one_blas_thread, one_period_raw,
+                          recording_of)
+from .response import NOT_PERIODIC, UNBOUNDED, DynamicResponse, recorded_response
+from .system import GearSystem, load_scaled, state_scales, static_state
 
 COMPLEX_MULTIPLIER_TOLERANCE = 1e-9
 """A Floquet multiplier whose imaginary part is at most this fraction of its modulus counts as real. [-]
@@ -79,7 +79,7 @@ period-2 orbit (4e-6 after 600)."""
 
 MINIMAL_PERIOD_RESIDUAL = 1e-5
 """A ``k``-periodic orbit is of period ``k`` (not of a divisor ``d`` of it) when its ``d``-period residual exceeds this;
-the converged orbits have residuals below 1e-7 (:func:`gearlib.dynamics.periodic._accepted_residual`). [-]"""
+the converged orbits have residuals below 1e-7 (:func:`gearlib.dynamics.periodic.accepted_residual`). [-]"""
 
 CRITICAL_PERTURBATION = 0.05
 """A start on the unstable period-1 orbit itself (within :data:`ON_ORBIT_RESIDUAL`) is moved off it along the
@@ -208,7 +208,7 @@ def advance_periods(z0, periods, tables, ready, generators, balance, thresholds,
         work += cost
         total = 0.0
         for i in range(pairs):
-            total += _pair_force(states[sample, X], states[sample, 3 + X], stiffness[i, interval], damping[i, interval],
+            total += pair_force(states[sample, X], states[sample, 3 + X], stiffness[i, interval], damping[i, interval],
                                  separation[i, interval], backlash)
         loads[p] = total
         starts[p + 1] = z
@@ -218,15 +218,15 @@ def advance_periods(z0, periods, tables, ready, generators, balance, thresholds,
 
 
 def _advance(system, props, z, m, periods, sample=0):
-    """:func:`advance_periods` on ``props`` (charged to its account): ``(starts, loads)``; raises :class:`_WorkCapReached`."""
-    stiffness, damping, separation = _contiguous_pair_laws(system)
+    """:func:`advance_periods` on ``props`` (charged to its account): ``(starts, loads)``; raises :class:`WorkCapReached`."""
+    stiffness, damping, separation = system.preparation.contiguous_pair_laws
     starts, loads, work, capped = advance_periods(
         np.ascontiguousarray(z, dtype=float), int(periods), props.tables, props.ready, props.generators, props.balance, props.thresholds,
         props.schedule, int(m), float(props.dt), float(system.backlash), int(sample), stiffness, damping, separation, int(props.work),
         float(props.budget), int(dynamics.TAYLOR_TERMS), SWITCH_REFINEMENTS, int(dynamics.SWITCH_EXPONENTIAL_COST))
     props.work, props.periods = work, props.periods + loads.size
     if capped:
-        raise _WorkCapReached
+        raise WorkCapReached
     starts[:, 6] = 1.0  # the augmented entry, which the products carry with rounding
     return starts, loads
 
@@ -266,7 +266,7 @@ def _k_orbit(system, props, m, k, z, scale, tolerance):
     ``k``-period residual, whether it converged, the largest Floquet multiplier of the ``k``-fold map there, the
     orbit's own period (the smallest divisor ``d`` of ``k`` after which it repeats to :data:`MINIMAL_PERIOD_RESIDUAL`;
     ``k`` where it does not converge) and its recording ``(states, modes, end_states)`` over the ``k`` periods.
-    Raises :class:`_WorkCapReached`.
+    Raises :class:`WorkCapReached`.
     """
     tiled = _Tiled(props, k)
     iterations_done = 0
@@ -274,23 +274,23 @@ def _k_orbit(system, props, m, k, z, scale, tolerance):
         z0, iterations, converged, capped, z_end, jac, states, modes, end_states, work, periods = shoot(
             np.ascontiguousarray(z, dtype=float), tiled.tables, tiled.ready, tiled.generators, props.balance, tiled.thresholds,
             tiled.schedule, int(m), float(props.dt), float(system.backlash), np.ascontiguousarray(scale, dtype=float), float(tolerance),
-            float(_accepted_residual(tolerance)), ATTRACTOR_NEWTON_ITERATIONS, settling, LINE_SEARCH_HALVINGS,
+            float(accepted_residual(tolerance)), ATTRACTOR_NEWTON_ITERATIONS, settling, LINE_SEARCH_HALVINGS,
             float(dynamics.STAGNATION_FACTOR), int(dynamics.STAGNATION_ITERATIONS), int(props.work), float(props.budget),
             int(dynamics.TAYLOR_TERMS), SWITCH_REFINEMENTS, int(dynamics.SWITCH_EXPONENTIAL_COST))
         props.work, props.periods = work, props.periods + periods * k
         iterations_done += int(iterations)
         if capped:
-            raise _WorkCapReached
+            raise WorkCapReached
         residual = _residual(z_end, z0, scale)
         if not (np.all(np.isfinite(jac)) and math.isfinite(residual)):
             return z0, iterations_done, residual, False, math.inf, k, (states, modes, end_states)
-        converged = bool(converged) and residual < _accepted_residual(tolerance)
+        converged = bool(converged) and residual < accepted_residual(tolerance)
         if converged or not residual < SETTLED_RESIDUAL:
             break
         z = z0
     largest = spectral_radius_bound(jac, MULTIPLIER_BOUND_SQUARINGS)
     if converged or not largest < 1.0 + dynamics.STABILITY_TOLERANCE - MULTIPLIER_BOUND_MARGIN:
-        largest = _largest_multiplier(jac)
+        largest = largest_floquet_multiplier(jac)
     own = k
     if converged:
         nm = system.mesh.intervals * m
@@ -337,9 +337,9 @@ POLISH_MAPS = 20
 def _periods_response(system, speed_rpm, period, m, raw_periods, iterations, residual, converged, stable, method, z0,
                       response_type, multiplier, bifurcation) -> DynamicResponse:
     """A :class:`DynamicResponse` over several recorded mesh periods (``raw_periods``: each ``(states, modes, end_states)``
-    as :func:`gearlib.dynamics.propagation._period_raw` records one): each period's fields as :func:`_response` gives
+    as :func:`gearlib.dynamics.propagation.one_period_raw` records one): each period's fields as :func:`recorded_response` gives
     them, the per-position ones enveloped (largest load, any separation) and the samples run one after the other."""
-    each = [_response(system, speed_rpm, period, m, _recording_of(system, m, raw), iterations, residual, converged, stable, method, z0)
+    each = [recorded_response(system, speed_rpm, period, m, recording_of(system, m, raw), iterations, residual, converged, stable, method, z0)
             for raw in raw_periods]
     first = each[0]
     count = len(each)
@@ -471,17 +471,17 @@ def attractor_response(system: GearSystem, speed_rpm: float, *, initial_state=No
     m = int(orbit.substeps)
     n = system.mesh.intervals
     tolerance = float(solver_options.get("tolerance", inspect.signature(steady_state).parameters["tolerance"].default))
-    load_scale, solved = _load_scaled(system)
+    load_scale, solved = load_scaled(system)
     period = system.mesh_period(speed_rpm)
-    props = _Propagators(solved, period / (n * m), budget=dynamics.MAX_SUBSTEP_EVALUATIONS)
-    scale = np.concatenate([_scale(solved, speed_rpm), [1.0]])
-    z = _static_state(solved) if start is None else _unscaled(start, load_scale)
+    props = Propagators(solved, period / (n * m), budget=dynamics.MAX_SUBSTEP_EVALUATIONS)
+    scale = np.concatenate([state_scales(solved, speed_rpm), [1.0]])
+    z = static_state(solved) if start is None else _unscaled(start, load_scale)
     orbit_state = _unscaled(orbit.initial_state, load_scale)
     try:
-        with _one_blas_thread(), np.errstate(over="ignore", invalid="ignore"):
+        with one_blas_thread(), np.errstate(over="ignore", invalid="ignore"):
             bifurcation = None
             if orbit.converged:  # unstable: how it lost stability, and its unstable direction
-                _, jac, _ = _period_raw(solved, props, orbit_state, m)
+                _, jac, _ = one_period_raw(solved, props, orbit_state, m)
                 multipliers, vectors = np.linalg.eig(jac[:6, :6])
                 critical = int(np.argmax(np.abs(multipliers)))
                 bifurcation = bifurcation_type(multipliers[critical])
@@ -505,7 +505,7 @@ def attractor_response(system: GearSystem, speed_rpm: float, *, initial_state=No
                                              orbit.method, z0, period_label(own), multiplier, bifurcation)
             else:
                 response = _recorded(solved, props, speed_rpm, period, m, z, scale, max_period_multiple, orbit.method, bifurcation)
-    except _WorkCapReached:
+    except WorkCapReached:
         raise AttractorWorkCapError(
             speed_rpm, props.periods,
             f"at {speed_rpm:.4g} rpm the attractor search gave up after {props.periods} mesh periods of {n} intervals x {m} substeps "
@@ -590,14 +590,14 @@ def periodic_orbit(system: GearSystem, speed_rpm: float, *, period_multiple: int
         m = int(substeps)
     start = _checked_state(initial_state)
     n = system.mesh.intervals
-    load_scale, solved = _load_scaled(system)
+    load_scale, solved = load_scaled(system)
     period = system.mesh_period(speed_rpm)
-    props = _Propagators(solved, period / (n * m), budget=dynamics.MAX_SUBSTEP_EVALUATIONS)
-    scale = np.concatenate([_scale(solved, speed_rpm), [1.0]])
-    z = _static_state(solved) if start is None else _unscaled(start, load_scale)
+    props = Propagators(solved, period / (n * m), budget=dynamics.MAX_SUBSTEP_EVALUATIONS)
+    scale = np.concatenate([state_scales(solved, speed_rpm), [1.0]])
+    z = static_state(solved) if start is None else _unscaled(start, load_scale)
     k = int(period_multiple)
     try:
-        with _one_blas_thread(), np.errstate(over="ignore", invalid="ignore"):
+        with one_blas_thread(), np.errstate(over="ignore", invalid="ignore"):
             if settling_periods:
                 z = _advance(solved, props, z, m, k * settling_periods)[0][-1]
             z0, iterations, residual, converged, multiplier, own, raw = _k_orbit(solved, props, m, k, z, scale, tolerance)
@@ -607,7 +607,7 @@ def periodic_orbit(system: GearSystem, speed_rpm: float, *, period_multiple: int
             response = _periods_response(solved, speed_rpm, period, m, _split(raw, own, n, m), iterations, residual, converged,
                                          multiplier < 1.0 + dynamics.STABILITY_TOLERANCE, "shooting", z0, period_label(own), multiplier,
                                          None)
-    except _WorkCapReached:
+    except WorkCapReached:
         raise WorkCapError(
             speed_rpm, props.periods,
             f"at {speed_rpm:.4g} rpm the {k}-period orbit's solve gave up after {props.periods} mesh periods of {n} intervals x {m} "
@@ -642,7 +642,7 @@ AUGMENTED_TOLERANCE = 1e-9
 def _finished(response: DynamicResponse, load_scale: float, system: GearSystem, speed_rpm: float) -> DynamicResponse:
     """``response`` scaled back to the system's load, after a check that it is finite."""
     if load_scale != 1.0:
-        response = _rescaled(response, load_scale, system)
+        response = rescaled(response, load_scale, system)
     if not (math.isfinite(response.dynamic_factor) and math.isfinite(response.peak_factor)
             and np.all(np.isfinite(response.load_samples)) and np.all(np.isfinite(response.deflection_samples))):
         raise ValueError(f"at {speed_rpm:.4g} rpm the dynamic load is not finite (it overflows double precision): the motion "
@@ -711,7 +711,7 @@ def _recorded(system, props, speed_rpm, period, m, z, scale, max_multiple, metho
     raw_periods = []
     starts = [z]
     for _ in range(dynamics.ATTRACTOR_RECORDED_PERIODS):
-        z, _, raw = _period_raw(system, props, z, m, record=True, jacobian=False)
+        z, _, raw = one_period_raw(system, props, z, m, record=True, jacobian=False)
         raw_periods.append(raw)
         starts.append(z)
     # how far from periodic: the smallest k-period residual at the end
@@ -872,21 +872,21 @@ def bifurcation_diagram(system: GearSystem, speeds_rpm, *, transient_periods: in
             raise ValueError(f"{name} must be a whole number >= {least}; got {value!r}")
     if isinstance(phase, bool) or not isinstance(phase, (int, float, np.integer, np.floating)) or not 0.0 <= phase < 1.0:
         raise ValueError(f"phase must be a fraction of the mesh period, 0 <= phase < 1; got {phase!r}")
-    load_scale, solved = _load_scaled(system)
+    load_scale, solved = load_scaled(system)
     start = _checked_state(initial_state)
-    z = _static_state(solved) if start is None else _unscaled(start, load_scale)
+    z = static_state(solved) if start is None else _unscaled(start, load_scale)
     n = system.mesh.intervals
     loads = np.empty((speeds.size, recorded_periods))
     ends = np.empty((speeds.size, 7))
-    with _one_blas_thread(), np.errstate(over="ignore", invalid="ignore"):
+    with one_blas_thread(), np.errstate(over="ignore", invalid="ignore"):
         for s, rpm in enumerate(speeds):
             m = system.substeps(rpm)
-            props = _Propagators(solved, system.mesh_period(rpm) / (n * m), budget=dynamics.MAX_SUBSTEP_EVALUATIONS)
+            props = Propagators(solved, system.mesh_period(rpm) / (n * m), budget=dynamics.MAX_SUBSTEP_EVALUATIONS)
             sample = min(int(round(phase * n * m)), n * m - 1)
             try:
                 starts, _ = _advance(solved, props, z, m, transient_periods, sample)
                 starts, recorded = _advance(solved, props, starts[-1], m, recorded_periods, sample)
-            except _WorkCapReached:
+            except WorkCapReached:
                 raise ValueError(
                     f"at {rpm:.4g} rpm {transient_periods} + {recorded_periods} mesh periods of {n} intervals x {m} substeps exceed "
                     f"{dynamics.MAX_SUBSTEP_EVALUATIONS:.3g} substeps (gearlib.dynamics.MAX_SUBSTEP_EVALUATIONS; switching exponentials "
@@ -921,9 +921,9 @@ def critical_multiplier(system: GearSystem, orbit: DynamicResponse) -> complex:
     if orbit.period_multiple != 1:
         raise ValueError(f"orbit must be a period-1 orbit; got a {orbit.response_type} response")
     m, n = int(orbit.substeps), system.mesh.intervals
-    load_scale, solved = _load_scaled(system)
-    props = _Propagators(solved, system.mesh_period(orbit.speed_rpm) / (n * m), budget=dynamics.MAX_SUBSTEP_EVALUATIONS)
-    with _one_blas_thread(), np.errstate(over="ignore", invalid="ignore"):
-        _, jac, _ = _period_raw(solved, props, _unscaled(orbit.initial_state, load_scale), m)
+    load_scale, solved = load_scaled(system)
+    props = Propagators(solved, system.mesh_period(orbit.speed_rpm) / (n * m), budget=dynamics.MAX_SUBSTEP_EVALUATIONS)
+    with one_blas_thread(), np.errstate(over="ignore", invalid="ignore"):
+        _, jac, _ = one_period_raw(solved, props, _unscaled(orbit.initial_state, load_scale), m)
         multipliers = np.linalg.eigvals(jac[:6, :6])
     return complex(multipliers[int(np.argmax(np.abs(multipliers)))])

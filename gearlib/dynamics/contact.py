@@ -36,7 +36,7 @@ def mode_count(pairs: int) -> int:
 
 
 @njit(cache=True)
-def _mode_of(x: float, thresholds, backlash: float) -> int:
+def mode_of(x: float, thresholds, backlash: float) -> int:
     """The contact mode of mesh deflection ``x`` [m]: ``thresholds`` are the interval's separations, ascending,
     ``+inf`` for pairs out of mesh [m]; ``backlash`` ``B_h`` [m] (compiled: the period map calls it)."""
     if x < -backlash:
@@ -49,11 +49,24 @@ def _mode_of(x: float, thresholds, backlash: float) -> int:
 
 
 @njit(cache=True)
-def _threshold_between(lower_mode: int, thresholds, backlash: float) -> float:
+def threshold_between(lower_mode: int, thresholds, backlash: float) -> float:
     """The deflection [m] at which mode ``lower_mode`` gives way to the mode above it."""
     if lower_mode == BACK_SIDE:
         return -backlash
     return thresholds[lower_mode - SEPARATED]
+
+
+@njit(cache=True)
+def mode_beyond(target: float, rising: bool, thresholds, backlash: float) -> int:
+    """The mode just above (``rising``) or just below threshold ``target`` [m]: past every threshold equal to it
+    (``thresholds`` [m] and ``backlash`` [m] as :func:`mode_of`'s; compiled: a switching substep enters it)."""
+    if not rising and target <= -backlash:
+        return BACK_SIDE
+    touching = 0
+    for threshold in thresholds:
+        if threshold < target or (rising and threshold == target):
+            touching += 1
+    return SEPARATED + touching
 
 
 def sorted_thresholds(pair_stiffness: np.ndarray, pair_separation: np.ndarray) -> np.ndarray:
@@ -73,7 +86,7 @@ def sorted_thresholds(pair_stiffness: np.ndarray, pair_separation: np.ndarray) -
 
 
 def modes_of(x: np.ndarray, thresholds: np.ndarray, backlash: float) -> np.ndarray:
-    """:func:`_mode_of` of many deflections ``x`` [m] (shape (...,)), with ``thresholds`` of shape (..., P) [m]."""
+    """:func:`mode_of` of many deflections ``x`` [m] (shape (...,)), with ``thresholds`` of shape (..., P) [m]."""
     touching = (x[..., None] > thresholds).sum(axis=-1)
     return np.where(x < -backlash, BACK_SIDE, SEPARATED + touching)
 
@@ -108,6 +121,29 @@ def pair_forces(x, velocity, pair_stiffness, pair_damping, pair_separation, back
     damping_force = pair_damping * velocity
     return np.where(drive, pair_stiffness * (x - pair_separation) + damping_force,
                     np.where(back, pair_stiffness * (x + backlash) + damping_force, 0.0))
+
+
+@njit(cache=True)
+def pair_force(x, velocity, stiffness, damping, separation, backlash):
+    """One pair's force under the per-pair contact law, as :func:`pair_forces` (the same operations in the same order;
+    compiled: the recorded periods' forces, :func:`gearlib.dynamics.kernel.recorded_forces`). [N]
+
+    Parameters
+    ----------
+    x, velocity : float
+        Mesh deflection [m] and its rate [m/s].
+    stiffness, damping, separation : float
+        The pair's ``k_i`` [N/m], ``c_i`` [N s/m] and ``e_i`` [m].
+    backlash : float
+        ``B_h``. [m]
+    """
+    if stiffness > 0:
+        damping_force = damping * velocity
+        if x > separation and x >= -backlash:
+            return stiffness * (x - separation) + damping_force
+        if x < -backlash:
+            return stiffness * (x + backlash) + damping_force
+    return 0.0
 
 
 def static_contact(pair_stiffness, pair_separation, transmitted_load: float):

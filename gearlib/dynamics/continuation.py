@@ -23,9 +23,9 @@ from dataclasses import dataclass
 import numpy as np
 
 from .. import dynamics  # the package: its module settings are read at call time
-from .propagation import _one_blas_thread, _period_raw, _Propagators, _WorkCapReached
+from .propagation import Propagators, WorkCapReached, one_blas_thread, one_period_raw
 from .response import DynamicResponse
-from .system import GearSystem, _load_scale, _scale
+from .system import GearSystem, solver_load_scale, state_scales
 
 ARC_STEP = 0.05
 """First arclength step, in the scaled unknowns (static deflections, and the speed over the start's). [-]"""
@@ -66,11 +66,11 @@ class _PeriodMap:
 
     def __init__(self, system: GearSystem, m: int, speed0: float):
         self.system, self.m, self.speed0 = system, m, speed0
-        self.sigma = _scale(system, speed0)
+        self.sigma = state_scales(system, speed0)
         self.n = system.mesh.intervals
 
     def _props(self, speed):
-        return _Propagators(self.system, self.system.mesh_period(speed) / (self.n * self.m), budget=dynamics.MAX_SUBSTEP_EVALUATIONS)
+        return Propagators(self.system, self.system.mesh_period(speed) / (self.n * self.m), budget=dynamics.MAX_SUBSTEP_EVALUATIONS)
 
     def state(self, u: np.ndarray) -> np.ndarray:
         return np.concatenate([u[:6] * self.sigma, [1.0]])
@@ -79,13 +79,13 @@ class _PeriodMap:
         """``(R, A, jac)``: the scaled periodicity residual (6,), its Jacobian in ``u`` (6, 7) and the period map's (7, 7)."""
         speed = u[6] * self.speed0
         z = self.state(u)
-        end, jac, _ = _period_raw(self.system, self._props(speed), z, self.m, jacobian=jacobian)
+        end, jac, _ = one_period_raw(self.system, self._props(speed), z, self.m, jacobian=jacobian)
         r = (end[:6] - z[:6]) / self.sigma
         if not jacobian:
             return r, None, None
         delta = SPEED_DIFFERENCE * speed
-        ahead, _, _ = _period_raw(self.system, self._props(speed + delta), z, self.m, jacobian=False)
-        behind, _, _ = _period_raw(self.system, self._props(speed - delta), z, self.m, jacobian=False)
+        ahead, _, _ = one_period_raw(self.system, self._props(speed + delta), z, self.m, jacobian=False)
+        behind, _, _ = one_period_raw(self.system, self._props(speed - delta), z, self.m, jacobian=False)
         a = np.empty((6, 7))
         a[:, :6] = (jac[:6, :6] - np.eye(6)) * self.sigma[None, :] / self.sigma[:, None]
         a[:, 6] = (ahead[:6] - behind[:6]) / (2.0 * delta) * self.speed0 / self.sigma
@@ -136,14 +136,14 @@ def arclength_branch(system: GearSystem, orbit: DynamicResponse, direction: floa
     if isinstance(max_points, bool) or not isinstance(max_points, (int, np.integer)) or max_points < 1:
         raise ValueError(f"max_points must be a whole number >= 1; got {max_points!r}")
     low, high = float(min(speed_range)), float(max(speed_range))
-    if _load_scale(system) != 1.0:
+    if solver_load_scale(system) != 1.0:
         raise ValueError("arclength_branch needs a transmitted load within gearlib.dynamics.LOAD_SCALING_RANGE")
     speed0 = float(orbit.speed_rpm)
     period_map = _PeriodMap(system, int(orbit.substeps), speed0)
     u = np.concatenate([orbit.initial_state[:6] / period_map.sigma, [1.0]])
     speeds, states, stable, multipliers = [], [], [], []
     try:
-        with _one_blas_thread(), np.errstate(over="ignore", invalid="ignore"):
+        with one_blas_thread(), np.errstate(over="ignore", invalid="ignore"):
             _, a, _ = period_map.residual(u)
             natural = np.concatenate([np.linalg.lstsq(a[:, :6], -a[:, 6], rcond=None)[0], [1.0]])  # dz/dn along the branch
             t = _tangent(a, direction * natural / np.linalg.norm(natural))
@@ -178,7 +178,7 @@ def arclength_branch(system: GearSystem, orbit: DynamicResponse, direction: floa
                     break
                 was_unstable = was_unstable or not is_stable
                 h = min(ARC_STEP_RANGE[1], h * 1.5)
-    except _WorkCapReached:
+    except WorkCapReached:
         raise ValueError(f"the arclength trace from {speed0:.4g} rpm would advance more than {dynamics.MAX_SUBSTEP_EVALUATIONS:.3g} "
                          f"substeps (gearlib.dynamics.MAX_SUBSTEP_EVALUATIONS); lower max_points ({max_points})") from None
     return ArcBranch(np.array(speeds), np.array(states).reshape(-1, 7), np.array(stable, dtype=bool), np.array(multipliers))

@@ -42,7 +42,7 @@ import math
 import numpy as np
 from numba import njit
 
-from .contact import BACK_SIDE, X, _mode_of, _threshold_between
+from .contact import BACK_SIDE, X, mode_beyond, mode_of, pair_force, threshold_between
 
 
 @njit(cache=True)
@@ -137,8 +137,19 @@ TAYLOR_ERROR = 2.0**-56
 
 
 @njit(cache=True)
-def _generator_balancing(a):
-    """:func:`_balancing` of a generator; no scaling (ones) if it has a non-finite entry."""
+def generator_balancing(a):
+    """:func:`_balancing` of a generator; no scaling (ones) if it has a non-finite entry.
+
+    Parameters
+    ----------
+    a : ndarray, shape (7, 7)
+        An augmented generator of the system (C-ordered). [1/s]
+
+    Returns
+    -------
+    ndarray, shape (7,)
+        Powers of two ``d``: ``d_j a_ij / d_i`` is balanced. [-]
+    """
     for i in range(7):
         for j in range(7):
             if not math.isfinite(a[i, j]):
@@ -404,15 +415,15 @@ def _switching_step(generators, thresholds, backlash, mode, z, z_end, dt, taylor
     work = 0
     propagator = np.eye(7)  # of the last piece, applied after the loop
     for _ in range(MAX_CROSSINGS_PER_SUBSTEP):
-        end_mode = _mode_of(end[X], thresholds, backlash)
+        end_mode = mode_of(end[X], thresholds, backlash)
         if end_mode == current or remaining <= 0.0:
             break
         rising = end_mode > current
-        target = _threshold_between(current if rising else current - 1, thresholds, backlash)
+        target = threshold_between(current if rising else current - 1, thresholds, backlash)
         tau, e1, z_star, cost = _crossing(generators[current], start, end, remaining, target, taylor_terms, refinements,
                                           exponential_cost, balance, jacobian)
         work += cost
-        following = _mode_beyond(target, rising, thresholds, backlash)
+        following = mode_beyond(target, rising, thresholds, backlash)
         if jacobian:
             velocity = z_star[3 + X]
             salt = np.eye(7)
@@ -435,18 +446,6 @@ def _switching_step(generators, thresholds, backlash, mode, z, z_end, dt, taylor
 
 
 @njit(cache=True)
-def _mode_beyond(target, rising, thresholds, backlash):
-    """The mode just above (``rising``) or just below threshold ``target`` [m]: past every threshold equal to it."""
-    if not rising and target <= -backlash:
-        return 0  # BACK_SIDE
-    touching = 0
-    for threshold in thresholds:
-        if threshold < target or (rising and threshold == target):
-            touching += 1
-    return 1 + touching  # SEPARATED + touching
-
-
-@njit(cache=True)
 def period_map(z0, tables, ready, generators, balance, thresholds, schedule, m, dt, backlash, linear_only, jacobian, record,
                states, modes, end_states, taylor_terms, refinements, exponential_cost):
     """Advance one mesh period of ``n`` intervals x ``m`` substeps.
@@ -463,7 +462,7 @@ def period_map(z0, tables, ready, generators, balance, thresholds, schedule, m, 
         The augmented generators of each contact mode (``P + 2`` of them,
         :mod:`gearlib.dynamics.contact`). [1/s]
     balance : ndarray, shape (7,)
-        A balancing of the generators (:func:`_generator_balancing`): one
+        A balancing of the generators (:func:`generator_balancing`): one
         serves them all (the same units, entries of like sizes), for the
         exponentials of the tables filled here and of the switches.
     thresholds : ndarray, shape (n, P)
@@ -506,7 +505,7 @@ def period_map(z0, tables, ready, generators, balance, thresholds, schedule, m, 
     sample = 0
     for j in range(n):
         for _ in range(m):
-            mode = schedule[j] if linear_only else _mode_of(z[X], thresholds[j], backlash)
+            mode = schedule[j] if linear_only else mode_of(z[X], thresholds[j], backlash)
             if record:
                 states[sample] = z
                 modes[sample] = mode
@@ -517,7 +516,7 @@ def period_map(z0, tables, ready, generators, balance, thresholds, schedule, m, 
                 work += exponential_cost
             e = tables[mode, j]
             _matvec(e, z, z_next)
-            if not linear_only and _mode_of(z_next[X], thresholds[j], backlash) != mode:
+            if not linear_only and mode_of(z_next[X], thresholds[j], backlash) != mode:
                 z_next, e, cost = _switching_step(generators[:, j], thresholds[j], backlash, mode, z, z_next, dt,
                                                   taylor_terms, refinements, exponential_cost, balance, jacobian)
                 work += cost
@@ -550,7 +549,7 @@ def _newton_step(jac, z_end, z):
     singular (a pivot of zero, as LAPACK's ``dgesv`` reports it) the
     minimum-norm least-squares step (``np.linalg.lstsq``, singular values
     below ``6 eps`` of the largest dropped, as numpy's default): see
-    :func:`gearlib.dynamics.periodic._solve_or_least_squares`.  A non-finite
+    :func:`gearlib.dynamics.periodic.solve_or_least_squares`.  A non-finite
     ``J`` or residual (an overflow) gives a NaN step.
     """
     a = np.empty((6, 6))
@@ -721,7 +720,7 @@ def fill_modal_propagators(tables, ready, schedule, rates, columns, even_rows, o
 
     That sum is ``Re(V_j diag(exp(lambda_j dt)) V_j^-1)`` with each pair
     of conjugate eigenvalues (and eigenvectors) taken once, as
-    :attr:`gearlib.dynamics.propagation._ContactEigenbasis.conjugate_terms`
+    :attr:`gearlib.dynamics.preparation.ContactEigenbasis.conjugate_terms`
     gives them: ``rates`` (n, R) complex [1/s], ``columns`` (n, R, 7)
     complex, ``even_rows`` and ``odd_rows`` (n, R, 7) real; ``dt`` the
     substep [s].  A pair costs what one complex term does, so this is about
@@ -743,29 +742,6 @@ def fill_modal_propagators(tables, ready, schedule, rates, columns, even_rows, o
 # ---------------------------------------------------------------------------
 # One recorded period's forces and response fields (one pass over the samples)
 # ---------------------------------------------------------------------------
-
-
-@njit(cache=True)
-def _pair_force(x, velocity, stiffness, damping, separation, backlash):
-    """One pair's force under the per-pair contact law, as
-    :func:`gearlib.dynamics.contact.pair_forces` (the same operations in the same order). [N]
-
-    Parameters
-    ----------
-    x, velocity : float
-        Mesh deflection [m] and its rate [m/s].
-    stiffness, damping, separation : float
-        The pair's ``k_i`` [N/m], ``c_i`` [N s/m] and ``e_i`` [m].
-    backlash : float
-        ``B_h``. [m]
-    """
-    if stiffness > 0:
-        damping_force = damping * velocity
-        if x > separation and x >= -backlash:
-            return stiffness * (x - separation) + damping_force
-        if x < -backlash:
-            return stiffness * (x + backlash) + damping_force
-    return 0.0
 
 
 @njit(cache=True)
@@ -800,18 +776,12 @@ def recorded_forces(states, end_states, stiffness, damping, separation, backlash
             s = j * m + k
             total = 0.0
             for i in range(pairs):
-                total += _pair_force(states[s, X], states[s, 3 + X], stiffness[i, j], damping[i, j], separation[i, j], backlash)
+                total += pair_force(states[s, X], states[s, 3 + X], stiffness[i, j], damping[i, j], separation[i, j], backlash)
             loads[s] = total
         for i in range(pairs):
-            end_pair_loads[i, j] = _pair_force(end_states[j, X], end_states[j, 3 + X], stiffness[i, j], damping[i, j], separation[i, j],
+            end_pair_loads[i, j] = pair_force(end_states[j, X], end_states[j, 3 + X], stiffness[i, j], damping[i, j], separation[i, j],
                                                backlash)
     return loads, end_pair_loads
-
-
-@njit(cache=True)
-def _numpy_maximum(a, b):
-    """``np.maximum`` of two floats: NaN if either is, ``a`` on a tie."""
-    return a if (a >= b or np.isnan(a)) else b
 
 
 @njit(cache=True)
@@ -931,7 +901,7 @@ def spectral_radius_bound(jacobian, squarings):
     overflows), and its rounding enters the bound divided by ``2^k``: the
     computed bound is within some ``20 eps`` of the exact one.  A bound
     below 1 proves the orbit stable without the eigenvalues; only near or
-    above 1 are they needed (:func:`gearlib.dynamics.periodic._largest_multiplier`).
+    above 1 are they needed (:func:`gearlib.dynamics.periodic.largest_floquet_multiplier`).
     """
     a = np.zeros((7, 7))
     for i in range(6):

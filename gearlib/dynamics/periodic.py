@@ -13,18 +13,18 @@ import scipy.linalg.lapack
 from .. import dynamics  # the package: its module settings are read at call time
 from .contact import X
 from .kernel import all_finite, periodicity_residual, shoot, spectral_radius_bound
-from .propagation import (SWITCH_REFINEMENTS, _keeps_schedule, _linear_solutions, _one_blas_thread, _period, _period_raw, _Propagators,
-                          _recording_of, _WorkCapReached, WorkCapError)
-from .response import DynamicResponse, _response
-from .system import GearSystem, _load_scaled, _scale, _static_state
+from .propagation import (SWITCH_REFINEMENTS, Propagators, WorkCapError, WorkCapReached, keeps_schedule, linear_solutions, one_blas_thread,
+                          one_period, one_period_raw, recording_of)
+from .response import DynamicResponse, recorded_response
+from .system import GearSystem, load_scaled, state_scales, static_state
 
 
 class ConvergenceWarning(UserWarning):
     """The steady-state solver did not reach a periodic solution."""
 
 
-def _solve_or_least_squares(a: np.ndarray, b: np.ndarray) -> np.ndarray:
-    """``a x = b``; the minimum-norm least-squares ``x`` when ``a`` is singular.
+def solve_or_least_squares(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """``a x = b`` (``a`` (6, 6) [-], ``b`` (6,) [m, m/s]); the minimum-norm least-squares ``x`` when ``a`` is singular.
 
     ``a`` is the period map's Jacobian minus the identity.  It is singular
     when a Floquet multiplier is exactly 1: with no damping at all, for
@@ -41,7 +41,7 @@ def _solve_or_least_squares(a: np.ndarray, b: np.ndarray) -> np.ndarray:
 def _affine_fixed_point(jac: np.ndarray) -> np.ndarray:
     """Fixed point of the affine period map z -> jac z (z[6] = 1)."""
     a = jac[:6, :6] - np.eye(6)
-    return np.concatenate([_solve_or_least_squares(a, -jac[:6, 6]), [1.0]])
+    return np.concatenate([solve_or_least_squares(a, -jac[:6, 6]), [1.0]])
 
 
 def steady_state(
@@ -117,9 +117,6 @@ def substep_steady_state(system: GearSystem, speed_rpm: float, **options) -> Dyn
     return _steady_state(**arguments.arguments, linear_first=False)
 
 
-_substep_steady_state = substep_steady_state  # (the name the dynamics package's own modules use)
-
-
 def _steady_state(system, speed_rpm, method, substeps, tolerance, max_iterations, initial_state, settling_periods,
                   linear_first) -> DynamicResponse:
     """:func:`steady_state`; with ``linear_first`` False, a shooting solve from the static state skips the batched linear solve."""
@@ -158,36 +155,36 @@ def _steady_state(system, speed_rpm, method, substeps, tolerance, max_iterations
             raise ValueError(f"initial_state must be 7 finite values (a DynamicResponse.initial_state); got {initial_state!r}")
 
     if method == "shooting" and start is None and linear_first:
-        linear = _linear_solutions(system, np.array([speed_rpm]), substeps=m)[0]
+        linear = linear_solutions(system, np.array([speed_rpm]), substeps=m)[0]
         if linear is not None:
             response, largest_multiplier = linear
             _warn_if_not_periodic(response, largest_multiplier, stacklevel=4)
             return response
 
-    load_scale, solved = _load_scaled(system)
+    load_scale, solved = load_scaled(system)
     if start is not None:
         start[:6] /= load_scale
 
     dt = period / (n * m)
-    props = _Propagators(solved, dt, budget=dynamics.MAX_SUBSTEP_EVALUATIONS)
+    props = Propagators(solved, dt, budget=dynamics.MAX_SUBSTEP_EVALUATIONS)
     try:
-        with _one_blas_thread(), np.errstate(over="ignore", invalid="ignore"):  # overflow is caught below, with a message
-            scale = np.concatenate([_scale(solved, speed_rpm), [1.0]])
+        with one_blas_thread(), np.errstate(over="ignore", invalid="ignore"):  # overflow is caught below, with a message
+            scale = np.concatenate([state_scales(solved, speed_rpm), [1.0]])
             if method == "shooting":
                 z0, iterations, converged, evaluation = _shoot(solved, props, m, scale, tolerance, max_iterations, start, settling_periods)
             else:
                 z0, iterations, converged = _report_iteration(solved, props, m, start, 10 * max_iterations)
-                evaluation = _period_raw(solved, props, z0, m, record=True)
-            z_end, jac, raw = evaluation if evaluation is not None else _period_raw(solved, props, z0, m, record=True)
-            recording = _recording_of(solved, m, raw)
+                evaluation = one_period_raw(solved, props, z0, m, record=True)
+            z_end, jac, raw = evaluation if evaluation is not None else one_period_raw(solved, props, z0, m, record=True)
+            recording = recording_of(solved, m, raw)
             finite, residual = periodicity_residual(np.ascontiguousarray(z0, dtype=float), z_end, jac, scale)
             if not finite:
                 _require_finite(system, speed_rpm, "the periodic state", np.concatenate([z0, z_end, jac.ravel()]))  # raises
             residual = float(residual)
             largest_multiplier = spectral_radius_bound(jac, MULTIPLIER_BOUND_SQUARINGS)  # an upper bound: enough where below 1
             if not largest_multiplier < 1.0 + dynamics.STABILITY_TOLERANCE - MULTIPLIER_BOUND_MARGIN:
-                largest_multiplier = _largest_multiplier(jac)  # near or above 1: the eigenvalues decide, and the warning names them
-    except _WorkCapReached:
+                largest_multiplier = largest_floquet_multiplier(jac)  # near or above 1: the eigenvalues decide, and the warning names them
+    except WorkCapReached:
         raise WorkCapError(
             speed_rpm, props.periods,
             f"at {speed_rpm:.4g} rpm the {method} solve gave up after {props.periods} mesh periods of {n} intervals x {m} substeps "
@@ -199,10 +196,10 @@ def _steady_state(system, speed_rpm, method, substeps, tolerance, max_iterations
         raise ValueError(f"at {speed_rpm:.4g} rpm the steady state cannot be computed in double precision ({exc}); {_values(system)}") from exc
     stable = largest_multiplier < 1.0 + dynamics.STABILITY_TOLERANCE
     if method == "shooting":
-        converged = converged and residual < _accepted_residual(tolerance)
-    response = _response(solved, speed_rpm, period, m, recording, iterations, residual, converged, stable, method, z0)
+        converged = converged and residual < accepted_residual(tolerance)
+    response = recorded_response(solved, speed_rpm, period, m, recording, iterations, residual, converged, stable, method, z0)
     if load_scale != 1.0:
-        response = _rescaled(response, load_scale, system)
+        response = rescaled(response, load_scale, system)
     if not _response_is_finite(response):
         _require_finite(  # raises
             system, speed_rpm, "the dynamic load",
@@ -231,8 +228,9 @@ def _warn_if_not_periodic(response: DynamicResponse, largest_multiplier: float, 
         )
 
 
-def _rescaled(response: DynamicResponse, scale: float, system: GearSystem) -> DynamicResponse:
-    """A response of the load-scaled system, scaled back: forces and deflections times ``scale``."""
+def rescaled(response: DynamicResponse, scale: float, system: GearSystem) -> DynamicResponse:
+    """A response of the load-scaled system (:func:`gearlib.dynamics.system.load_scaled`), scaled back to ``system``:
+    forces [N] and deflections [m] times ``scale`` [-]."""
     with np.errstate(over="ignore"):
         return dataclasses.replace(
             response,
@@ -272,7 +270,7 @@ MULTIPLIER_BOUND_MARGIN = 1e-12
 rounding); otherwise the eigenvalues are computed. [-]"""
 
 
-def _largest_multiplier(jac: np.ndarray) -> float:
+def largest_floquet_multiplier(jac: np.ndarray) -> float:
     """The largest Floquet multiplier ``max |eig(jac[:6, :6])|`` of a finite period-map Jacobian. [-]
 
     LAPACK's ``dgeev`` (eigenvalues only), as :func:`numpy.linalg.eigvals`
@@ -297,7 +295,7 @@ def _shoot(system, props, m, scale, tolerance, max_iterations, initial_state, se
     """Newton's method with a line search on the period map: ``(z0, iterations, converged, evaluation)``.
 
     ``evaluation`` is Newton's last period map, from the returned ``z0``,
-    ``(z_end, jacobian, raw recording)`` (:func:`_period_raw`), which
+    ``(z_end, jacobian, raw recording)`` (:func:`one_period_raw`), which
     :func:`steady_state` keeps instead of advancing the same period once
     more; None for the linear orbit (its period is advanced again with the
     contact modes tested, as every result's is).
@@ -305,10 +303,10 @@ def _shoot(system, props, m, scale, tolerance, max_iterations, initial_state, se
     # First the linear map: each interval in its static contact mode.  If its orbit keeps those modes, done.
     # (From a given initial state, e.g. a nearby speed's orbit, Newton starts there instead.)
     if initial_state is None:
-        _, jac, _ = _period(system, props, np.eye(7)[6], m, linear_only=True)
+        _, jac, _ = one_period(system, props, np.eye(7)[6], m, linear_only=True)
         z = _affine_fixed_point(jac)
-        _, _, recording = _period(system, props, z, m, linear_only=True, record=True)
-        if _keeps_schedule(system, recording.states[None, :, X].reshape(1, system.mesh.intervals, m))[0]:
+        _, _, recording = one_period(system, props, z, m, linear_only=True, record=True)
+        if keeps_schedule(system, recording.states[None, :, X].reshape(1, system.mesh.intervals, m))[0]:
             return z, 1, True, None
     else:
         z = np.array(initial_state, dtype=float)
@@ -331,13 +329,13 @@ def _shoot(system, props, m, scale, tolerance, max_iterations, initial_state, se
     z0, iterations, converged, capped, z_end, jac, states, modes, end_states, work, periods = shoot(
         np.ascontiguousarray(z, dtype=float), props.tables, props.ready, props.generators, props.balance, props.thresholds, props.schedule,
         int(m), float(props.dt), float(system.backlash), np.ascontiguousarray(scale, dtype=float), float(tolerance),
-        float(_accepted_residual(tolerance)), int(max_iterations), int(settling_periods), LINE_SEARCH_HALVINGS,
+        float(accepted_residual(tolerance)), int(max_iterations), int(settling_periods), LINE_SEARCH_HALVINGS,
         float(dynamics.STAGNATION_FACTOR), int(dynamics.STAGNATION_ITERATIONS), int(props.work), float(props.budget),
         int(dynamics.TAYLOR_TERMS), SWITCH_REFINEMENTS, int(dynamics.SWITCH_EXPONENTIAL_COST),
     )
     props.work, props.periods = work, props.periods + periods
     if capped:
-        raise _WorkCapReached
+        raise WorkCapReached
     return z0, iterations, converged, (z_end, jac, (states, modes, end_states))
 
 
@@ -345,7 +343,7 @@ LINE_SEARCH_HALVINGS = 8
 """Trial steps of Newton's backtracking line search on the period map: the full step, then halved. [-]"""
 
 
-def _accepted_residual(tolerance: float) -> float:
+def accepted_residual(tolerance: float) -> float:
     """The periodicity residual a shooting solve accepts as converged: Newton aims at ``tolerance``,
     and a result within 1000 times it (at least 1e-8) is periodic to far better than the plots show. [-]"""
     return max(tolerance * 1e3, 1e-8)
@@ -353,9 +351,9 @@ def _accepted_residual(tolerance: float) -> float:
 
 def _report_iteration(system, props, m, initial_state, max_iterations):
     """The report's procedure (§III.1.2): average start and end states until Eq. (III.2)."""
-    z = _static_state(system) if initial_state is None else np.array(initial_state, dtype=float)
+    z = static_state(system) if initial_state is None else np.array(initial_state, dtype=float)
     for iteration in range(1, max_iterations + 1):
-        z_end, _, _ = _period(system, props, z, m)
+        z_end, _, _ = one_period(system, props, z, m)
         dy, dv = np.abs(z_end[:3] - z[:3]), np.abs(z_end[3:6] - z[3:6])
         y_ok = np.all(dy <= 1e-3 * np.abs(z[:3]) + 1e-15)
         v_scale = max(float(np.max(np.abs(z[3:6]))), 1e-3 * float(np.max(np.abs(z[:3]))) * 2 * np.pi / (props.dt * system.mesh.intervals * m))
@@ -429,18 +427,18 @@ def settled_states(system: GearSystem, speed_rpm: float, states, periods: int, *
     if not (math.isfinite(distance) and distance >= 0):
         raise ValueError(f"distance must be finite and >= 0; got {distance!r}")
     m = system.substeps(speed_rpm)
-    load_scale, solved = _load_scaled(system)
+    load_scale, solved = load_scaled(system)
     targets = [np.array(orbit, dtype=float)[:6] / load_scale for orbit in orbits]
-    scale = _scale(solved, speed_rpm)
-    props = _Propagators(solved, system.mesh_period(speed_rpm) / (system.mesh.intervals * m), budget=dynamics.MAX_SUBSTEP_EVALUATIONS)
+    scale = state_scales(solved, speed_rpm)
+    props = Propagators(solved, system.mesh_period(speed_rpm) / (system.mesh.intervals * m), budget=dynamics.MAX_SUBSTEP_EVALUATIONS)
     ends = []
     try:
-        with _one_blas_thread(), np.errstate(over="ignore", invalid="ignore"):
+        with one_blas_thread(), np.errstate(over="ignore", invalid="ignore"):
             for z in starts:
                 z[:6] /= load_scale
                 history = []  # distance to the nearest known orbit after each period
                 for _ in range(int(periods)):
-                    z, _, _ = _period_raw(solved, props, z, m, jacobian=False)
+                    z, _, _ = one_period_raw(solved, props, z, m, jacobian=False)
                     if targets:
                         history.append(min(float(np.max(np.abs(z[:6] - target) / scale)) for target in targets))
                     if history and (history[-1] < distance or _contracting_onto(history)):
@@ -450,7 +448,7 @@ def settled_states(system: GearSystem, speed_rpm: float, states, periods: int, *
                     _require_finite(system, speed_rpm, "the state", z)
                     z[:6] *= load_scale
                 ends.append(z)
-    except _WorkCapReached:
+    except WorkCapReached:
         raise WorkCapError(speed_rpm, len(starts) * periods, f"at {speed_rpm:.4g} rpm {len(starts)} x {periods} mesh periods of {system.mesh.intervals} intervals x {m} substeps "
                          f"are more than {dynamics.MAX_SUBSTEP_EVALUATIONS:.3g} substeps (gearlib.dynamics.MAX_SUBSTEP_EVALUATIONS)") from None
     return ends

@@ -7,7 +7,8 @@ from dataclasses import dataclass
 import numpy as np
 
 from .contact import X
-from .system import GearSystem, _matrices, _mesh_vectors, _static_state
+from .preparation import equation_matrices, mesh_vectors
+from .system import GearSystem, static_state
 
 
 def reference_response(system: GearSystem, speed_rpm: float, *, periods: int = 200, rtol: float = 1e-10,
@@ -125,8 +126,8 @@ def reference_motion(system: GearSystem, speed_rpm: float, *, periods: int = 200
     if isinstance(recorded_periods, bool) or not isinstance(recorded_periods, (int, np.integer)) or not 1 <= recorded_periods <= periods:
         raise ValueError(f"recorded_periods must be a whole number from 1 to periods ({periods}); got {recorded_periods}")
     system.substeps(speed_rpm)  # raises when the highest mode is beyond MAX_SUBSTEPS_PER_INTERVAL
-    b, f0, p, q, h0 = _matrices(system)
-    hs = _mesh_vectors(system, b, h0)
+    b, f0, p, q, h0 = equation_matrices(system)
+    hs = mesh_vectors(system, b, h0)
     n = system.mesh.intervals
     period = system.mesh_period(speed_rpm)
     k_total = system.mesh.stiffness
@@ -189,7 +190,7 @@ def reference_motion(system: GearSystem, speed_rpm: float, *, periods: int = 200
         return solve_ivp(rhs_of[j], (t0, t1), z, method="DOP853", rtol=rtol, atol=1e-14 * max(1.0, np.abs(z).max())).y[:, -1]
 
     if initial_state is None:
-        z = _static_state(system)[:6]
+        z = static_state(system)[:6]
     else:
         z = np.asarray(initial_state, dtype=float)
         if z.shape != (7,) or not np.all(np.isfinite(z)):

@@ -9,13 +9,13 @@ import numpy as np
 from .. import dynamics  # the package: its module settings are read at call time
 from .contact import X
 from .kernel import response_fields
-from .system import _kept_on
 
 NOT_PERIODIC = "not periodic"
 """``DynamicResponse.response_type`` of a recorded attractor that is no periodic orbit found."""
 UNBOUNDED = "unbounded"
-NOT_SETTLED = "not settled"
 """``DynamicResponse.response_type`` of a recorded motion that keeps growing: no attractor (not attracting)."""
+NOT_SETTLED = "not settled"
+"""``DynamicResponse.response_type`` of a motion that did not settle within the attractor search's work (not attracting)."""
 
 
 @dataclass(frozen=True)
@@ -206,14 +206,31 @@ class DynamicResponse:
         }
 
 
-def _response(system, speed_rpm, period, m, recording, iterations, residual, converged, stable, method, z0):
-    """A :class:`DynamicResponse` from the recorded period of a substep solve (a ``propagation._Recording``).
+def recorded_response(system, speed_rpm, period, m, recording, iterations, residual, converged, stable, method, z0):
+    """A :class:`DynamicResponse` from the recorded period of a substep solve.
 
     The fields are those :func:`_build_responses` gives for one row, worked
     out in one compiled pass (:func:`gearlib.dynamics.kernel.response_fields`).
+
+    Parameters
+    ----------
+    system : GearSystem
+        The system solved (load-scaled, if it was).
+    speed_rpm : float
+        Pinion speed. [rpm]
+    period : float
+        Mesh period. [s]
+    m : int
+        Substeps per interval.
+    recording : gearlib.dynamics.propagation.Recording
+        The period recorded from ``z0``.
+    iterations, residual, converged, stable, method
+        The solve's, as :class:`DynamicResponse` holds them.
+    z0 : ndarray, shape (7,)
+        The state at the start of the period. [m, m/s, -]
     """
     n = system.mesh.intervals
-    separation, thresholds, tooth_b, tooth_roll = _response_tables(system)
+    separation, thresholds, tooth_b, tooth_roll = system.preparation.response_tables
     followed = tooth_roll is not None
     dynamic_load, apart, tooth_load, tooth_apart, largest_end, largest_sample, back_side, time = response_fields(
         recording.states, recording.modes, recording.loads, recording.end_pair_loads, thresholds, separation, followed, tooth_b,
@@ -251,39 +268,12 @@ def _maximum(a: float, b: float) -> float:
     return a if (a >= b or a != a) else b
 
 
-def _response_tables(system) -> tuple:
-    """What :func:`_response` needs of ``system`` besides the recording (speed-independent: computed once).
-
-    Returns
-    -------
-    separation : ndarray, shape (P, n)
-        Each pair's ``e_i``, C-ordered. [m]
-    thresholds : ndarray, shape (n, P)
-        The mode thresholds, C-ordered. [m]
-    tooth_b : ndarray of int, shape (b,)
-        The intervals in which pair b continues the followed tooth's engagement (none without a tooth path).
-    tooth_roll : ndarray or None
-        The followed tooth's pinion roll angles (read-only: every response shares it), or None. [rad]
-    """
-    def compute(s):
-        mesh = s.mesh
-        separation = np.ascontiguousarray(mesh.contact_separation, dtype=float)
-        thresholds = np.ascontiguousarray(mesh.thresholds, dtype=float)
-        tooth_b, tooth_roll = np.zeros(0, dtype=np.int64), None
-        if s.tooth_path is not None and mesh.pairs >= 2:
-            roll_a, roll_b, in_b = s.tooth_path
-            tooth_b = np.flatnonzero(in_b).astype(np.int64)
-            tooth_roll = np.concatenate([roll_a, roll_b[in_b]])
-            tooth_roll.setflags(write=False)
-        return separation, thresholds, tooth_b, tooth_roll
-    return _kept_on(system, "_response_tables", compute)
-
-
-def _linear_responses(system, speeds_rpm, periods, m, loads, deflection, ends, residuals, multipliers, z0):
+def linear_responses(system, speeds_rpm, periods, m, loads, deflection, ends, residuals, multipliers, z0):
     """:class:`DynamicResponse` of the batched solve's orbits that keep their static modes (one linear solve each, no back-side contact).
 
-    Arrays have one row per speed: ``loads``, ``deflection`` (S, n m), ``ends`` (S, P, n) each pair's, ``residuals`` (S,),
-    ``multipliers`` (S, 6), ``z0`` (S, 7).
+    Arrays have one row per speed: ``loads`` [N], ``deflection`` [m] (S, n m), ``ends`` (S, P, n) each pair's [N],
+    ``residuals`` (S,) [-], ``multipliers`` (S, 6) the Floquet multipliers' moduli [-], ``z0`` (S, 7) [m, m/s, -];
+    ``speeds_rpm`` [rpm] and ``periods`` [s] the speeds' (S,).
     """
     count = len(speeds_rpm)
     converged = np.asarray(residuals) < dynamics.LINEAR_RESIDUAL_TOLERANCE

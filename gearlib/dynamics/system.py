@@ -11,7 +11,8 @@ import numpy as np
 
 from .. import dynamics  # the package: its module settings are read at call time
 from ..modal import ModalResult, inertia_matrix, natural_frequencies, stiffness_matrix
-from .contact import BACK_SIDE, CONTACT, SEPARATED, X, sorted_thresholds, static_contact
+from .contact import sorted_thresholds
+from .preparation import SystemPreparation
 
 
 def shaft_damping(damping_ratio, shaft_stiffness, inertia_a, inertia_b):
@@ -531,6 +532,19 @@ class GearSystem:
         """Mesh deflection under the static load with the average stiffness. [m]"""
         return self.transmitted_load / self.mesh.mean
 
+    @functools.cached_property
+    def preparation(self) -> SystemPreparation:
+        """The speed-independent parts of its solves (:class:`gearlib.dynamics.preparation.SystemPreparation`):
+        generators, their eigenbasis, the static contact modes and state, the pair laws.
+
+        The system is their one owner: the preparation is made the first time a
+        solve needs it and kept with the (frozen) system, so that every speed of a
+        sweep shares it, and each part in it is computed once.  It is no field:
+        equality, ``repr`` and :func:`dataclasses.replace` (which makes a new
+        system, with a preparation of its own) ignore it.
+        """
+        return SystemPreparation(self)
+
 
 def pair_friction_factors(lubrication) -> tuple[np.ndarray, np.ndarray]:
     """Friction torques per unit load of each tooth pair, on the pinion and the gear.
@@ -570,137 +584,8 @@ def friction_factors(lubrication, cycle) -> tuple[np.ndarray, np.ndarray]:
 
 
 # ---------------------------------------------------------------------------
-# The linear pieces: matrices and generators of each contact case
-# ---------------------------------------------------------------------------
-
-
-def _matrices(system: GearSystem):
-    """Constant parts of y'' = f0 - P y - Q y' - h W: returns B, f0, P, Q, h0."""
-    rb1, rb2, rho = system.pinion_base_radius, system.gear_base_radius, system.base_radius_ratio
-    j = np.array([system.motor_inertia, system.pinion_inertia, system.gear_inertia, system.load_inertia])
-    d = np.array([[1.0, -1.0, 0.0, 0.0], [0.0, rb1, -rb2, 0.0], [0.0, 0.0, 1.0, -1.0]])
-    b = d / j  # D J^-1
-    k1, k2 = system.input_shaft_stiffness, system.output_shaft_stiffness
-    c1, c2 = system.shaft_dampings
-    s_k = np.array([[k1, 0, 0], [-k1, 0, 0], [0, 0, k2], [0, 0, -k2]], dtype=float)
-    s_c = np.array([[c1, 0, 0], [-c1, 0, 0], [0, 0, c2], [0, 0, -c2]], dtype=float)
-    f0 = b @ (system.input_torque * np.array([1.0, 0.0, 0.0, -1.0 / rho]))
-    g = np.array([0.0, rb1, -rb2, 0.0])
-    return b, f0, b @ s_k, b @ s_c, b @ g
-
-
-def _mesh_vectors(system: GearSystem, b, h0):
-    """h_ij for each pair and interval, shape (P, n, 3): the direction of pair i's force, friction torques included.
-
-    Whole-mesh friction factors (shape (n,)) give every pair the same vector.
-    """
-    mesh = system.mesh
-    n, pairs = mesh.intervals, mesh.pairs
-    if system.friction is None:
-        return np.broadcast_to(h0, (pairs, n, 3)).copy()
-    a1, a2 = (np.broadcast_to(a, (pairs, n)) for a in system.friction)
-    rho = system.base_radius_ratio
-    # external friction torques [0, a1, a2, -(a1/rho + a2)] W_i move to the left-hand side
-    ext = np.stack([np.zeros((pairs, n)), a1, a2, -(a1 / rho + a2)], axis=-1)
-    return h0 - ext @ b.T
-
-
-def _touching_order(system: GearSystem) -> np.ndarray:
-    """The order in which the pairs of each interval touch, by their separations (pairs out of mesh last), shape (P, n)."""
-    mesh = system.mesh
-    return np.argsort(np.where(mesh.contact_stiffness > 0, mesh.contact_separation, np.inf), axis=0, kind="stable")
-
-
-def _touching_force_vectors(system: GearSystem, b, h0):
-    """The mesh terms of y'' with ``c = 0 .. P`` pairs touching, each shape (P + 1, n, 3).
-
-    In each interval the pairs in mesh touch in the order of their
-    separations (:attr:`MeshStiffnessCurve.thresholds`), so with ``c`` of
-    them touching pair ``i`` carries ``k_i (x - e_i) + c_i x'`` along its
-    own direction ``h_i`` (:func:`_mesh_vectors`: the mesh vector with that
-    pair's friction torques), and the mesh terms of y'' are
-    ``-(sum h_i k_i) x - (sum h_i c_i) x' + sum h_i k_i e_i`` over the first
-    ``c`` pairs (Eqs. III.3-III.4 pair by pair; ``c_i`` from
-    :meth:`MeshStiffnessCurve.pair_damping`).  Rows beyond an interval's
-    pairs in mesh repeat its last sum.  Returns the three sums: the
-    generator's terms in ``x``, in ``x'`` and its constant column.
-    """
-    mesh = system.mesh
-    k, e = mesh.contact_stiffness, mesh.contact_separation
-    c = mesh.pair_damping(system.mesh_damping)
-    h = _mesh_vectors(system, b, h0)  # (P, n, 3)
-    order = _touching_order(system)
-
-    def cumulative(values):  # values (P, n) -> (P + 1, n, 3)
-        terms = np.take_along_axis(h * values[..., None], order[..., None], axis=0)
-        return np.concatenate([np.zeros((1, mesh.intervals, 3)), np.cumsum(terms, axis=0)])
-    return cumulative(k), cumulative(c), cumulative(np.where(k > 0, k * e, 0.0))
-
-
-def _generators(system: GearSystem, mode: int):
-    """Augmented generators (n, 7, 7) of d/dt [y, y', 1] for one contact mode (:mod:`gearlib.dynamics.contact`).
-
-    Drive side, ``c = mode - SEPARATED`` pairs touching: each touching
-    pair's force acts along the mesh vector with its own friction torques
-    (:func:`_touching_force_vectors`); back side: ``K_g (x + B_h) + C_g x'``
-    without friction; separated: no mesh force.
-    """
-    b, f0, p, q, h0 = _matrices(system)
-    n = system.mesh.intervals
-    a = np.zeros((n, 7, 7))
-    a[:, 0:3, 3:6] = np.eye(3)
-    a[:, 3:6, 0:3] = -p
-    a[:, 3:6, 3:6] = -q
-    a[:, 3:6, 6] = f0
-    if mode == BACK_SIDE:
-        h = np.repeat(h0[None, :], n, axis=0)
-        k = system.mesh.stiffness
-        a[:, 3:6, X] -= h * k[:, None]
-        a[:, 3:6, 3 + X] -= h * system.mesh_damping
-        a[:, 3:6, 6] -= h[:, :] * (k * system.backlash)[:, None]
-    elif mode >= CONTACT:
-        stiffness, damping, offset = (values[mode - SEPARATED] for values in _touching_force_vectors(system, b, h0))
-        a[:, 3:6, X] -= stiffness
-        a[:, 3:6, 3 + X] -= damping
-        a[:, 3:6, 6] += offset
-    return a
-
-
-def _static_schedule(system: GearSystem) -> np.ndarray:
-    """The contact mode of each interval in the static state, shape (n,) (speed-independent: computed once).
-
-    The deflection that carries the transmitted load under the per-pair law
-    (:func:`gearlib.dynamics.contact.static_contact`, the loaded static
-    transmission error) decides which pairs touch.  With zero separations
-    every pair in mesh touches.  The batched linear solve and the first
-    guess of Newton's method follow this schedule.
-    """
-    def compute(s):
-        mesh = s.mesh
-        deflection, _ = static_contact(mesh.contact_stiffness, mesh.contact_separation, s.transmitted_load)
-        return (SEPARATED + (deflection[:, None] > mesh.thresholds).sum(axis=1)).astype(np.int64)
-    return _kept_on(system, "_schedule", compute)
-
-
-# ---------------------------------------------------------------------------
 # Magnitudes of a system: its static state, its scales and its load scale
 # ---------------------------------------------------------------------------
-
-
-def _kept_on(system: GearSystem, name: str, compute):
-    """``compute(system)``, computed once and kept on the (frozen) system under ``name``.
-
-    For the speed-independent parts of a solve (generators, eigenbasis,
-    static state), which every speed of a sweep shares.
-    """
-    cached = system.__dict__.get(name, _NOT_COMPUTED)
-    if cached is _NOT_COMPUTED:
-        cached = compute(system)
-        object.__setattr__(system, name, cached)
-    return cached
-
-
-_NOT_COMPUTED = object()
 
 
 def static_state(system: GearSystem) -> np.ndarray:
@@ -708,23 +593,9 @@ def static_state(system: GearSystem) -> np.ndarray:
 
     Starting a transient here leaves the lightly damped shaft modes nearly
     at rest, since the friction torques' mean is already balanced.  (Computed
-    once per system; a copy is returned.)
+    once per system, :attr:`GearSystem.preparation`; a copy is returned.)
     """
-    return _kept_on(system, "_static", _solve_static_state).copy()
-
-
-_static_state = static_state  # (the name the dynamics package's own modules use)
-
-
-def _solve_static_state(system: GearSystem) -> np.ndarray:
-    b, f0, p, q, h0 = _matrices(system)
-    touching = _static_schedule(system) - SEPARATED
-    stiffness, _, offset = (np.take_along_axis(values, touching[None, :, None], axis=0)[0]
-                            for values in _touching_force_vectors(system, b, h0))
-    stiff = p.copy()
-    stiff[:, X] += stiffness.mean(axis=0)
-    y = np.linalg.solve(stiff, f0 + offset.mean(axis=0))
-    return np.concatenate([y, np.zeros(3), [1.0]])
+    return system.preparation.static_state.copy()
 
 
 def state_scales(system: GearSystem, speed_rpm: float) -> np.ndarray:
@@ -738,16 +609,20 @@ def state_scales(system: GearSystem, speed_rpm: float) -> np.ndarray:
     -------
     ndarray, shape (6,)
     """
-    y0 = _kept_on(system, "_static_magnitudes", lambda s: np.abs(_static_state(s)[:3]) + s.static_deflection() * 1e-3)
+    y0 = system.preparation.static_magnitudes
     omega = 2 * np.pi / system.mesh_period(speed_rpm)
     return np.concatenate([y0, y0 * omega])
 
 
-_scale = state_scales  # (the name the dynamics package's own modules use)
+def solver_load_scale(system: GearSystem) -> float:
+    """The factor the solvers divide the load by: 1, or the power of two that brings the transmitted load into
+    :data:`gearlib.dynamics.LOAD_SCALING_RANGE`. [-]
 
-
-def _load_scale(system: GearSystem) -> float:
-    """1, or the power of two that brings the transmitted load into :data:`LOAD_SCALING_RANGE`."""
+    Raises
+    ------
+    ValueError
+        Where the backlash divided by it is not finite.
+    """
     low, high = dynamics.LOAD_SCALING_RANGE
     load = system.transmitted_load
     if low <= load <= high:
@@ -759,10 +634,10 @@ def _load_scale(system: GearSystem) -> float:
     return scale
 
 
-def _load_scaled(system: GearSystem):
-    """``(load_scale, solved)``: :func:`_load_scale`, and the system the solvers solve: its load and backlash divided
-    by it, its separations scaled with them (the system itself where the scale is 1)."""
-    load_scale = _load_scale(system)
+def load_scaled(system: GearSystem) -> tuple:
+    """``(load_scale, solved)``: :func:`solver_load_scale` [-], and the system the solvers solve: its load and backlash
+    divided by it, its separations scaled with them (the system itself where the scale is 1)."""
+    load_scale = solver_load_scale(system)
     if load_scale == 1.0:
         return load_scale, system
     return load_scale, dataclasses.replace(system, transmitted_load=system.transmitted_load / load_scale,
