@@ -128,19 +128,68 @@ def test_no_object_is_described_twice(api_page):
     assert not repeated, f"ids repeated on {DOCNAME}.html: {sorted(repeated)}"
 
 
-def test_no_module_outside_a_package_imports_its_private_names():
-    """Issue 26: what one room uses of another is public and documented.  No gearlib module outside
-    gearlib.dynamics imports a private name (a leading underscore) from it; the numerical core never imports
-    the presentation layer (plotting, widgets)."""
+def _private(name: str) -> bool:
+    """A private name: a leading underscore, not a dunder (``__version__``, ``__file__``)."""
+    return name.startswith("_") and not (name.startswith("__") and name.endswith("__"))
+
+
+def private_name_offences(root) -> list:
+    """Every use, in a module under ``root`` (the gearlib package, packages included), of another gearlib module's
+    private name: ``from X import _name`` (relative or absolute) and ``module._name`` on a gearlib module the file
+    imported.  A private module (``gearlib._lazy``) may be imported as a module, with its public names."""
     import ast
+
+    def dotted(path):
+        parts = list(path.relative_to(root.parent).with_suffix("").parts)
+        return parts[:-1] if parts[-1] == "__init__" else parts
+
+    modules = {".".join(dotted(path)) for path in root.rglob("*.py")}
+    offences = []
+    for path in sorted(root.rglob("*.py")):
+        name = dotted(path)
+        here = ".".join(name)
+        package = name if path.name == "__init__.py" else name[:-1]
+        bound = {}  # local name -> the gearlib module it stands for
+        tree = ast.parse(path.read_text(encoding="utf-8"))
+        for node in ast.walk(tree):
+            if isinstance(node, ast.ImportFrom):
+                base = package[:len(package) - node.level + 1] if node.level else []
+                target = ".".join(base + (node.module.split(".") if node.module else []))
+                if target not in modules:
+                    continue
+                for alias in node.names:
+                    if f"{target}.{alias.name}" in modules:  # a module, private or not
+                        bound[alias.asname or alias.name] = f"{target}.{alias.name}"
+                    elif _private(alias.name) and target != here:
+                        offences.append(f"{here}: from {target} import {alias.name}")
+            elif isinstance(node, ast.Import):
+                for alias in node.names:
+                    if alias.name in modules:
+                        if alias.asname:
+                            bound[alias.asname] = alias.name
+                        else:
+                            bound[alias.name.split(".")[0]] = alias.name.split(".")[0]
+        for node in ast.walk(tree):
+            if isinstance(node, ast.Attribute) and _private(node.attr):
+                chain, value = [], node.value
+                while isinstance(value, ast.Attribute):
+                    chain.insert(0, value.attr)
+                    value = value.value
+                if isinstance(value, ast.Name) and value.id in bound:
+                    owner = ".".join([bound[value.id]] + chain)
+                    if owner in modules and owner != here and f"{owner}.{node.attr}" not in modules:
+                        offences.append(f"{here}: {owner}.{node.attr} (line {node.lineno})")
+    return offences
+
+
+def test_no_module_outside_a_package_imports_its_private_names():
+    """Issue 26: what one room uses of another is public and documented.  No gearlib module (packages
+    included) imports or reads another gearlib module's private name (a leading underscore); the numerical core
+    never imports the presentation layer (plotting, widgets)."""
     from pathlib import Path
 
     root = Path(__file__).resolve().parents[1] / "gearlib"
-    offences = []
-    for path in sorted(root.glob("*.py")):
-        for node in ast.walk(ast.parse(path.read_text(encoding="utf-8"))):
-            if isinstance(node, ast.ImportFrom) and node.module and node.module.split(".")[0] == "dynamics" and node.level == 1:
-                offences += [f"{path.name}: from .{node.module} import {a.name}" for a in node.names if a.name.startswith("_")]
+    offences = private_name_offences(root)
     assert not offences, offences
     core = ["geometry", "stiffness", "mesh", "modification", "lubrication", "shafts", "modal", "study", "ratings", "quiet"]
     for name in core:

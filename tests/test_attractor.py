@@ -25,8 +25,8 @@ from gearlib.case import load_case
 from gearlib.dynamics import (ATTRACTOR_RECORDED_PERIODS, BifurcationDiagram, ConvergenceWarning, DynamicResponse, MeshStiffnessCurve,
                               attractor_response, bifurcation_diagram, bifurcation_type, loaded_pairs, periodic_orbit, reference_motion,
                               steady_state)
-from gearlib.dynamics.propagation import _period_raw, _Propagators, _recording_of
-from gearlib.dynamics.system import _scale
+from gearlib.dynamics.propagation import Propagators, one_period_raw, recording_of
+from gearlib.dynamics.system import state_scales
 from conftest import load_benchmark
 
 BAND_SPEED = 16000.0  # [rpm] inside issue 24's band (about 15250-16500 rpm)
@@ -61,11 +61,11 @@ def band(relieved):
 def period_peaks(system, response):
     """The largest interval-end load of each of the orbit's periods, from its state, by the period map. [N]"""
     m, n = response.substeps, system.mesh.intervals
-    props = _Propagators(system, system.mesh_period(response.speed_rpm) / (n * m))
+    props = Propagators(system, system.mesh_period(response.speed_rpm) / (n * m))
     z, peaks = response.initial_state, []
     for _ in range(response.period_multiple):
-        z, _, raw = _period_raw(system, props, z, m, record=True, jacobian=False)
-        peaks.append(_recording_of(system, m, raw).end_pair_loads.sum(axis=0).max())
+        z, _, raw = one_period_raw(system, props, z, m, record=True, jacobian=False)
+        peaks.append(recording_of(system, m, raw).end_pair_loads.sum(axis=0).max())
     return np.array(peaks)
 
 
@@ -129,11 +129,11 @@ def test_period_2_orbit_is_a_fixed_point_of_two_period_maps_and_not_of_one(relie
     assert attractor.largest_multiplier < 1.0 + dynamics.STABILITY_TOLERANCE
     assert attractor.bifurcation == "period doubling"  # through -1: the principal parametric resonance of the mesh mode
     m, n = attractor.substeps, relieved.mesh.intervals
-    props = _Propagators(relieved, relieved.mesh_period(BAND_SPEED) / (n * m))
-    scale = _scale(relieved, BAND_SPEED)
+    props = Propagators(relieved, relieved.mesh_period(BAND_SPEED) / (n * m))
+    scale = state_scales(relieved, BAND_SPEED)
     z0 = attractor.initial_state
-    z1, _, _ = _period_raw(relieved, props, z0, m, jacobian=False)
-    z2, _, _ = _period_raw(relieved, props, z1, m, jacobian=False)
+    z1, _, _ = one_period_raw(relieved, props, z0, m, jacobian=False)
+    z2, _, _ = one_period_raw(relieved, props, z1, m, jacobian=False)
     assert np.max(np.abs(z2[:6] - z0[:6]) / scale) < 1e-7  # periodic after two periods, to the solver's accepted residual
     assert np.max(np.abs(z1[:6] - z0[:6]) / scale) > 0.1  # and far from it after one
     # the same by solve_ivp, independent of the period map
@@ -400,7 +400,7 @@ def test_just_past_a_period_doubling_the_reported_orbit_is_where_the_iteration_e
     converges back on the period-1 orbit; attractor_response tries again further out along the departure and
     reports the period-2 orbit the plain iteration reaches only after some 20000 periods."""
     from gearlib.dynamics.attractor import _advance
-    from gearlib.dynamics.system import _static_state
+    from gearlib.dynamics.system import static_state
     from gearlib.quiet import TipRelief
 
     with warnings.catch_warnings():
@@ -413,8 +413,8 @@ def test_just_past_a_period_doubling_the_reported_orbit_is_where_the_iteration_e
     attractor = attractor_response(system, rpm)
     assert attractor.response_type == "period-2" and attractor.periodic and attractor.bifurcation == "period doubling"
     m, n = attractor.substeps, system.mesh.intervals
-    props = _Propagators(system, system.mesh_period(rpm) / (n * m), budget=1e9)
-    starts, loads = _advance(system, props, _static_state(system), m, 20000)
+    props = Propagators(system, system.mesh_period(rpm) / (n * m), budget=1e9)
+    starts, loads = _advance(system, props, static_state(system), m, 20000)
     assert np.allclose(np.sort(loads[-2:]), np.sort(attractor.load_samples[[0, n * m]]), rtol=1e-4)
 
 

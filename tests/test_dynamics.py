@@ -186,11 +186,11 @@ def test_bad_inputs():
 def test_newton_step_survives_a_singular_period_map():
     """With a Floquet multiplier of exactly 1 (no damping, teeth apart all period) J - I is singular;
     the step is then the minimum-norm least-squares one, not a LinAlgError."""
-    from gearlib.dynamics import _solve_or_least_squares
+    from gearlib.dynamics.periodic import solve_or_least_squares
 
     a = np.diag([1.0, 2.0, 0.0])
-    np.testing.assert_allclose(_solve_or_least_squares(a, np.array([1.0, 4.0, 0.0])), [1.0, 2.0, 0.0])
-    np.testing.assert_allclose(_solve_or_least_squares(np.eye(3) * 2, np.ones(3)), 0.5 * np.ones(3))
+    np.testing.assert_allclose(solve_or_least_squares(a, np.array([1.0, 4.0, 0.0])), [1.0, 2.0, 0.0])
+    np.testing.assert_allclose(solve_or_least_squares(np.eye(3) * 2, np.ones(3)), 0.5 * np.ones(3))
 
 
 # ---------------------------------------------------------------------------
@@ -361,6 +361,28 @@ def test_bad_solver_arguments(system):
     raises_quickly(lambda: reference_response(system, 1000.0, periods=0), "periods must be a whole number >= 1")
 
 
+def test_the_preparation_is_made_once_and_kept_by_the_system_alone(system):
+    """Issue 26: the speed-independent parts of a solve are one object, GearSystem.preparation, made the first time a
+    solve needs it and kept with the (frozen) system; nothing else is written to the system (only its own cached
+    properties are in its __dict__ beyond the fields).  It is no field, a replaced system has its own, and a pickled
+    system solves alike."""
+    import pickle
+
+    fields = {f.name for f in dataclasses.fields(system)}
+    first = steady_state(system, 7600.0)  # separating: the propagators, their tables and the recorded forces
+    prepared = system.preparation
+    assert prepared.system is system and steady_state(system, 7600.0).dynamic_factor == first.dynamic_factor
+    assert system.preparation is prepared and system.preparation.generators is prepared.generators
+    assert set(vars(system)) - fields <= {"preparation", "mesh_damping", "shaft_dampings", "_highest_natural_frequency"}
+    assert "preparation" not in fields and "preparation" not in repr(system)
+    heavier = dataclasses.replace(system, transmitted_load=2.0 * system.transmitted_load)
+    assert heavier.preparation is not prepared and heavier.preparation.system is heavier
+    assert not np.array_equal(heavier.preparation.static_state, prepared.static_state)
+    copied = pickle.loads(pickle.dumps(system))
+    np.testing.assert_array_equal(copied.preparation.generators, prepared.generators)
+    np.testing.assert_array_equal(steady_state(copied, 7600.0).dynamic_load, first.dynamic_load)
+
+
 def test_flow_chart_loop_goes_back_up():
     """Figure III.2: "not yet periodic" returns from the periodicity test to the period map above it (issue 15)."""
     import matplotlib
@@ -385,9 +407,8 @@ def test_compiled_exponential_matches_scipy_on_the_solver_generators(system):
     from scipy.linalg import expm
 
     from gearlib.dynamics.kernel import _balancing, _exponential_action, _expm
-    from gearlib.dynamics.propagation import _all_generators
 
-    generators = _all_generators(system)
+    generators = system.preparation.generators
     dt = system.mesh_period(3000.0) / (system.mesh.intervals * system.substeps(3000.0))
     for mode in range(generators.shape[0]):
         for interval in (0, 40, 90):
@@ -407,8 +428,8 @@ def test_compiled_exponential_matches_scipy_on_the_solver_generators(system):
 def test_compiled_newton_step_solves_and_falls_back_to_least_squares():
     """kernel._newton_step: (J - I) s = z - z_end by Gaussian elimination with partial pivoting, against
     numpy.linalg.solve on random well- and badly-scaled Jacobians; with J - I exactly singular, numpy's
-    minimum-norm least-squares step (periodic._solve_or_least_squares, tested above)."""
-    from gearlib.dynamics import _solve_or_least_squares
+    minimum-norm least-squares step (periodic.solve_or_least_squares, tested above)."""
+    from gearlib.dynamics.periodic import solve_or_least_squares
     from gearlib.dynamics.kernel import _newton_step
 
     rng = np.random.default_rng(16)
@@ -423,7 +444,7 @@ def test_compiled_newton_step_solves_and_falls_back_to_least_squares():
     singular = np.eye(7)
     singular[:6, :6] += np.diag([1.0, 2.0, 0.0, 0.5, 0.0, 3.0])
     z, z_end = np.zeros(7), -np.array([1.0, 4.0, 0.0, 1.0, 0.0, 3.0, 0.0])
-    np.testing.assert_allclose(_newton_step(singular, z_end, z), _solve_or_least_squares(singular[:6, :6] - np.eye(6), (z - z_end)[:6]))
+    np.testing.assert_allclose(_newton_step(singular, z_end, z), solve_or_least_squares(singular[:6, :6] - np.eye(6), (z - z_end)[:6]))
 
 
 @pytest.mark.parametrize("rpm", [7000.0, 7600.0])  # separating speeds of nasa-baseline-computed
@@ -431,17 +452,17 @@ def test_compiled_newton_converges_where_the_python_iteration_did(system, rpm):
     """kernel.shoot is periodic._shoot's Newton loop compiled: from a start a period map away from the
     orbit (the previous speed's, 2 % lower), it converges to a state that the period map returns to
     itself within the tolerance, in few iterations, and counts its periods and work."""
-    from gearlib.dynamics.propagation import _period_raw, _Propagators
+    from gearlib.dynamics.propagation import Propagators, one_period_raw
 
     before = steady_state(system, 0.98 * rpm)
     response = steady_state(system, rpm, initial_state=before.initial_state)
     assert response.separated and response.converged and response.iterations <= 6
     m = system.substeps(rpm)
-    props = _Propagators(system, system.mesh_period(rpm) / (system.mesh.intervals * m))
-    z_end, _, _ = _period_raw(system, props, response.initial_state, m)
-    from gearlib.dynamics.system import _scale
+    props = Propagators(system, system.mesh_period(rpm) / (system.mesh.intervals * m))
+    z_end, _, _ = one_period_raw(system, props, response.initial_state, m)
+    from gearlib.dynamics.system import state_scales
 
-    assert np.max(np.abs(z_end - response.initial_state)[:6] / _scale(system, rpm)) < 1e-9
+    assert np.max(np.abs(z_end - response.initial_state)[:6] / state_scales(system, rpm)) < 1e-9
 
 
 def test_multiplier_bound_is_an_upper_bound_that_decides_like_the_eigenvalues(system):

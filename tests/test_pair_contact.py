@@ -20,10 +20,10 @@ from gearlib.case import load_case
 from gearlib.dynamics import ConvergenceWarning, GearSystem, MeshStiffnessCurve, reference_response, steady_state
 from gearlib.dynamics.contact import BACK_SIDE, X, static_contact
 from gearlib.dynamics.kernel import all_finite, periodicity_residual
-from gearlib.dynamics.periodic import _largest_multiplier
-from gearlib.dynamics.propagation import _interval_pair_forces, _period_raw, _Propagators, _recording_of
-from gearlib.dynamics.response import _build_responses, _response
-from gearlib.dynamics.system import _scale
+from gearlib.dynamics.periodic import largest_floquet_multiplier
+from gearlib.dynamics.propagation import Propagators, _interval_pair_forces, one_period_raw, recording_of
+from gearlib.dynamics.response import _build_responses, recorded_response
+from gearlib.dynamics.system import state_scales
 from gearlib.study import speed_sweep
 from conftest import load_benchmark
 
@@ -311,8 +311,8 @@ def recorded_period(system: GearSystem, rpm: float):
         warnings.simplefilter("ignore", ConvergenceWarning)
         response = steady_state(system, rpm)
     m, period = response.substeps, system.mesh_period(rpm)
-    props = _Propagators(system, period / (system.mesh.intervals * m))
-    z_end, jac, raw = _period_raw(system, props, response.initial_state, m, record=True)
+    props = Propagators(system, period / (system.mesh.intervals * m))
+    z_end, jac, raw = one_period_raw(system, props, response.initial_state, m, record=True)
     return response, m, period, z_end, jac, raw
 
 
@@ -352,7 +352,7 @@ def assert_identical(a, b, name=""):
     ("tooth path in pair a only", 7600.0),  # a followed tooth that pair b never continues
 ])
 def test_compiled_response_is_the_numpy_response(baseline, variant, rpm):
-    """The compiled forces (propagation._recording_of) and response fields (response._response) of a recorded period are
+    """The compiled forces (propagation.recording_of) and response fields (response.recorded_response) of a recorded period are
     bit for bit those of the numpy path (contact.pair_forces broadcast, response._build_responses), in every field of
     DynamicResponse; the steady state's own response is the same; the residual is numpy's, the largest Floquet
     multiplier numpy's eigvals' to 1e-14."""
@@ -362,11 +362,11 @@ def test_compiled_response_is_the_numpy_response(baseline, variant, rpm):
               "tooth path in pair a only": dataclasses.replace(system, tooth_path=system.tooth_path[:2] + (np.zeros_like(system.tooth_path[2]),))}[variant]
     solved, m, period, z_end, jac, raw = recorded_period(system, rpm)
     z0 = solved.initial_state
-    recording = _recording_of(system, m, raw)
+    recording = recording_of(system, m, raw)
     loads, ends, reference = numpy_recording_response(system, rpm, period, m, raw, z0, solved.residual)
     assert_identical(recording.loads, loads, "loads")
     assert_identical(recording.end_pair_loads, ends, "end_pair_loads")
-    compiled = _response(system, rpm, period, m, recording, 7, solved.residual, True, False, "shooting", z0)
+    compiled = recorded_response(system, rpm, period, m, recording, 7, solved.residual, True, False, "shooting", z0)
     for f in dataclasses.fields(compiled):
         assert_identical(getattr(compiled, f.name), getattr(reference, f.name), f.name)
     for f in dataclasses.fields(solved):
@@ -377,11 +377,11 @@ def test_compiled_response_is_the_numpy_response(baseline, variant, rpm):
         assert not compiled.tooth_roll_angle.flags.writeable  # shared by every response of the system
     assert (variant != "back side") or compiled.back_side_contact  # the case is what it is named for
     assert (variant not in ("plain", "relieved")) or rpm < 1000 or compiled.separated
-    scale = np.concatenate([_scale(system, rpm), [1.0]])
+    scale = np.concatenate([state_scales(system, rpm), [1.0]])
     finite, residual = periodicity_residual(z0, z_end, jac, scale)
     assert finite and residual == float(np.max(np.abs((z_end - z0)[:6]) / scale[:6]))
     largest = np.abs(np.linalg.eigvals(jac[:6, :6])).max()
-    assert _largest_multiplier(jac) == pytest.approx(largest, rel=1e-14, abs=0)
+    assert largest_floquet_multiplier(jac) == pytest.approx(largest, rel=1e-14, abs=0)
 
 
 def test_periodicity_residual_reports_non_finite_states():
@@ -400,12 +400,12 @@ def test_periodicity_residual_reports_non_finite_states():
 def _full_schedule_test(system, speeds, m):
     """The batched linear solve's orbits for ``speeds`` at ``m`` substeps with every substep sample formed (as
     before the interval-start screen): ``(w, keeps, stable)``, the modal coordinates at the interval starts, whether
-    every sample keeps the static modes (propagation._keeps_schedule) and whether the largest multiplier is below
+    every sample keeps the static modes (propagation.keeps_schedule) and whether the largest multiplier is below
     1 - MARGINAL_MULTIPLIER."""
     from gearlib import dynamics
     from gearlib.dynamics import propagation
     from gearlib.dynamics.contact import X
-    basis = propagation._contact_basis(system)
+    basis = system.preparation.contact_basis
     n = system.mesh.intervals
     dt = 60.0 / (system.pinion_teeth * speeds) / (n * m)
     step = np.exp(basis.eigenvalues[None] * dt[:, None, None])
@@ -416,7 +416,7 @@ def _full_schedule_test(system, speeds, m):
     w = basis.interval_starts(powers[:, :, m], z0)
     x = np.einsum("snkq,nq->snk", powers * w[:, :, None, :], basis.vectors[:, X, :]).real
     stable = np.abs(np.linalg.eigvals(period_map[:, :6, :6])).max(axis=1) <= 1.0 - dynamics.MARGINAL_MULTIPLIER
-    return w, propagation._keeps_schedule(system, x[:, :, :m]), stable
+    return w, propagation.keeps_schedule(system, x[:, :, :m]), stable
 
 
 @pytest.mark.parametrize("m", [1, 3])
@@ -431,7 +431,7 @@ def test_the_interval_start_screen_rejects_only_orbits_the_full_test_rejects(bas
     speeds = np.linspace(500.0, 20000.0, 40)
     for modified, relief in ((system, False), (bench.relieved(system, cycle), True)):
         w, keeps, stable = _full_schedule_test(modified, speeds, m)
-        screened = propagation._may_keep_schedule(modified, propagation._contact_basis(modified), w)
+        screened = propagation._may_keep_schedule(modified, modified.preparation.contact_basis, w)
         assert np.all(screened[keeps])
         assert np.sum(screened) < speeds.size // 2 or not relief
         solved = np.array([r is not None for r in linear_steady_states(modified, speeds, substeps=m)])
@@ -441,13 +441,13 @@ def test_the_interval_start_screen_rejects_only_orbits_the_full_test_rejects(bas
 
 def _permuted(basis, order):
     """``basis`` with its eigenvalues (and eigenvectors) in another order in every interval (the same generators)."""
-    from gearlib.dynamics.propagation import _ContactEigenbasis
-    return _ContactEigenbasis(basis.eigenvalues[:, order], basis.vectors[:, :, order], basis.inverses[:, order, :], basis.transfer)
+    from gearlib.dynamics.preparation import ContactEigenbasis
+    return ContactEigenbasis(basis.eigenvalues[:, order], basis.vectors[:, :, order], basis.inverses[:, order, :], basis.transfer)
 
 
 def test_modal_propagators_are_the_complex_product_with_conjugates_paired(baseline):
-    """_Propagators fills each interval's static-mode substep propagator from the eigenbasis with each pair of
-    conjugate eigenvalues taken once (kernel.fill_modal_propagators, _ContactEigenbasis.conjugate_terms): every
+    """Propagators fills each interval's static-mode substep propagator from the eigenbasis with each pair of
+    conjugate eigenvalues taken once (kernel.fill_modal_propagators, ContactEigenbasis.conjugate_terms): every
     entry is Re(V diag(exp(lambda dt)) V^-1), the complex product, to 1e-14 of that entry's rounding scale
     (|V| diag|exp(lambda dt)| |V^-1|), over the substeps the eigenbasis serves; with the eigenvalues in an
     order that pairs none (each its own term) the same; and the separated mode's table is its exponential."""
@@ -456,9 +456,9 @@ def test_modal_propagators_are_the_complex_product_with_conjugates_paired(baseli
     from gearlib.dynamics.kernel import exponential
     system, _, cycle = baseline
     modified = bench.relieved(system, cycle)
-    basis = propagation._contact_basis(modified)
+    basis = modified.preparation.contact_basis
     n, rows = modified.mesh.intervals, np.arange(modified.mesh.intervals)
-    schedule = propagation._static_schedule(modified)
+    schedule = modified.preparation.schedule
     unpaired = _permuted(basis, [0, 2, 4, 6, 1, 3, 5])
     assert basis.conjugate_terms[0].shape == (n, 4) and unpaired.conjugate_terms[0].shape == (n, 7)
     low, high = propagation.BASIS_SUBSTEP_PHASE
@@ -466,11 +466,11 @@ def test_modal_propagators_are_the_complex_product_with_conjugates_paired(baseli
         growth = np.exp(basis.eigenvalues * dt)
         expected = ((basis.vectors * growth[:, None, :]) @ basis.inverses).real
         scale = (np.abs(basis.vectors) * np.abs(growth)[:, None, :]) @ np.abs(basis.inverses)
-        props = propagation._Propagators(modified, dt)
+        props = propagation.Propagators(modified, dt)
         assert np.all(props.ready[schedule, rows]) and np.all(props.ready[SEPARATED])
         assert np.all(np.abs(props.tables[schedule, rows] - expected) <= 1e-14 * scale)
         np.testing.assert_array_equal(props.tables[SEPARATED], np.broadcast_to(
-            exponential(propagation._all_generators(modified)[SEPARATED, 0] * dt), (n, 7, 7)))
+            exponential(modified.preparation.generators[SEPARATED, 0] * dt), (n, 7, 7)))
         tables, ready = np.zeros_like(props.tables), np.zeros_like(props.ready)
         propagation.fill_modal_propagators(tables, ready, schedule, *unpaired.conjugate_terms, float(dt))
         assert np.all(np.abs(tables[schedule, rows] - expected) <= 1e-14 * scale)

@@ -246,12 +246,12 @@ def test_batched_linear_solve_agrees_with_the_substep_solve(system, monkeypatch)
     # Issue 13: the batched in-contact solve (one eigendecomposition per interval for every speed)
     # gives today's substep-by-substep results to 1e-9 where the teeth stay in contact.
     import gearlib.dynamics as dynamics
-    from gearlib.dynamics import periodic  # steady_state looks _linear_solutions up there
+    from gearlib.dynamics import periodic  # steady_state looks linear_solutions up there
 
     speeds = np.array([600.0, 1500.0, 2500.0, 11000.0, 19000.0])
     batched = dynamics.linear_steady_states(system, speeds)
     assert all(r is not None for r in batched)
-    monkeypatch.setattr(periodic, "_linear_solutions", lambda system, speeds, substeps=None: [None] * len(speeds))
+    monkeypatch.setattr(periodic, "linear_solutions", lambda system, speeds, substeps=None: [None] * len(speeds))
     for rpm, fast in zip(speeds, batched):
         slow = dynamics.steady_state(system, rpm)
         assert fast.dynamic_factor == pytest.approx(slow.dynamic_factor, rel=1e-9)
