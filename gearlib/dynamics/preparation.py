@@ -43,13 +43,14 @@ def equation_matrices(system):
     Returns
     -------
     b : ndarray, shape (3, 4)
-        ``D J^-1``: the map from the four torques to ``y''``. [1/(kg m), 1/(kg m^2)]
+        ``D J^-1``: the map from the four torques [N m] to ``y''``; [1/(kg m^2)] in the shaft twists' rows,
+        [1/(kg m)] in the mesh deflection's.
     f0 : ndarray, shape (3,)
-        The input and load torques' part of ``y''``. [m/s^2, rad/s^2]
+        The input and load torques' part of ``y''``. [rad/s^2, m/s^2, rad/s^2]
     p, q : ndarray, shape (3, 3)
         The shafts' stiffness and damping terms. [1/s^2], [1/s]
     h0 : ndarray, shape (3,)
-        The direction of the mesh force ``W`` in ``y''``, without friction. [1/kg]
+        The direction of the mesh force ``W`` [N] in ``y''``, without friction. [1/(kg m), 1/kg, 1/(kg m)]
     """
     rb1, rb2, rho = system.pinion_base_radius, system.gear_base_radius, system.base_radius_ratio
     j = np.array([system.motor_inertia, system.pinion_inertia, system.gear_inertia, system.load_inertia])
@@ -140,7 +141,8 @@ def mode_generators(system, mode: int) -> np.ndarray:
     Returns
     -------
     ndarray, shape (n, 7, 7)
-        [1/s, 1/s^2, m/s^2]
+        Entries in [1/s^2] (stiffness), [1/s] (damping), [-] (``dy/dt = y'``) and, in the last column,
+        [rad/s^2, m/s^2].
     """
     b, f0, p, q, h0 = equation_matrices(system)
     n = system.mesh.intervals

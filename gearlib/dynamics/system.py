@@ -1,4 +1,8 @@
-"""The system of §III.1: inertias, shafts, damping, friction, the mesh stiffness curve and its matrices."""
+"""The system of §III.1: inertias, shafts, damping, friction and the mesh stiffness curve; its load scaling.
+
+The equations' matrices and generators, and what else every speed of a solve shares, are the system's
+preparation (:attr:`GearSystem.preparation`, :mod:`gearlib.dynamics.preparation`).
+"""
 
 from __future__ import annotations
 
