@@ -70,6 +70,7 @@ sphinx:
       - report_bibstyle
       - repository_url
       - no_sphinx_numbers   # book/_ext: numfig stays false (the captions carry the report's numbers)
+      - package_constants   # book/_ext: a package documented from its __init__ keeps its rooms' constants and their docstrings
       - sphinx.ext.autodoc
       - sphinx.ext.napoleon
       - sphinx.ext.viewcode

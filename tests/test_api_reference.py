@@ -122,6 +122,19 @@ def test_key_object_has_an_anchor_and_its_parameters(api_page, name):
     assert "Parameters" in text, f"{name}: no Parameters section rendered (napoleon): {text[:300]!r}"
 
 
+@pytest.mark.parametrize("name, words", [
+    ("gearlib.study.JOIN_STEP", "join"),  # defined in gearlib/study/branches.py
+    ("gearlib.geometry.INCH", "inch"),  # defined in gearlib/geometry/gear.py
+    ("gearlib.dynamics.MAX_SUBSTEP_EVALUATIONS", "substep"),
+])
+def test_a_packages_constants_keep_their_docstrings(api_page, name, words):
+    """A constant defined in a room of a package and re-exported by its ``__init__`` is documented under the
+    package's name with the room's docstring (book/_ext/package_constants.py): issue 26's splits dropped
+    30 of them from the page."""
+    assert name in api_page.ids, f"{DOCNAME}.html has no anchor {name}"
+    assert words in api_page.descriptions.get(name, "").lower(), api_page.descriptions.get(name, "")[:300]
+
+
 def test_no_object_is_described_twice(api_page):
     # Sphinx warns on a duplicate object description only for the same domain object;
     # a repeated HTML id would also break the links to it.

@@ -26,8 +26,8 @@ Conventions
   The rack defines the root fillet (a trochoid envelope), the form radius
   where the involute begins, and the undercut limit.
 
-Rooms
------
+Its rooms (modules):
+
 * :mod:`gearlib.geometry.involute_profile`: the involute functions, pitch and base
   radii, and the tooth's thickness and profile along its involute.
 * :mod:`gearlib.geometry.generation`: basic-rack generation: form point,

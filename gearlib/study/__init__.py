@@ -11,8 +11,8 @@ starts for branches neither run reaches, and finds the bands where
 solutions coexist and the jump speeds (:class:`Jump`).  Results come back
 as :class:`SweepResult` (and pandas tables through ``to_frame``).
 
-Rooms
------
+Its rooms (modules):
+
 * :mod:`gearlib.study.sweep`: :func:`speed_sweep`, :func:`sweep_stages`,
   :func:`unstable_parts` and :func:`solutions_at`: the runs over the
   speeds, up, down and both ways.
