@@ -61,5 +61,6 @@ def _lend_room_docstrings(app, what, name, obj, options, lines):
 
 
 def setup(app):
+    app.setup_extension("sphinx.ext.autodoc")  # its events, whatever the order of the extensions list
     app.connect("autodoc-process-docstring", _lend_room_docstrings)
     return {"parallel_read_safe": True, "parallel_write_safe": True}
