@@ -167,6 +167,7 @@ def test_explorer_refuses_a_start_below_the_active_profile(explorer):
 def test_explorer_without_relief_draws_one_static_curve(explorer):
     explorer.controls["tip_relief"].value = 0.0
     try:
-        assert len(explorer.axes["transmission_error"].get_lines()) == 1
+        shown = [line for line in explorer.axes["transmission_error"].get_lines() if line.get_visible()]
+        assert len(shown) == 1  # the relieved curve is kept hidden (the explorer draws in place)
     finally:
         explorer.controls["tip_relief"].value = 1000.0

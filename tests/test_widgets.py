@@ -577,7 +577,7 @@ def _image(explorer):
     return mpimg.imread(io.BytesIO(explorer.render_png()))
 
 
-@pytest.mark.parametrize("builder", ["geometry", "stiffness", "lubrication", "dynamics"])
+@pytest.mark.parametrize("builder", ["geometry", "stiffness", "lubrication", "dynamics", "quiet_gears"])
 def test_a_redrawn_figure_equals_a_new_explorers(builder):
     """An explorer updates its figure in place or draws it anew (issues 13, 26);
     after the sliders went to their ends and a combination that cannot be made, the image is

@@ -368,7 +368,8 @@ class Explorer:
         line's legend label, or ``line <k>``), ``x`` and ``y`` (the plotted
         values, in the axis units of the figure), ``x_label`` and ``y_label``
         (the axis labels, with their units).  What the figure shows, point for
-        point: a student can plot it again or compare it with a measurement.
+        point (hidden curves are left out): a student can plot it again or
+        compare it with a measurement.
 
         Returns
         -------
@@ -381,7 +382,7 @@ class Explorer:
             panel = ax.get_title() or name
             for k, line in enumerate(ax.get_lines()):
                 x, y = (np.asarray(v, dtype=float) for v in line.get_data())
-                if x.size == 0:
+                if x.size == 0 or not line.get_visible():  # (a curve an explorer that draws in place keeps hidden)
                     continue
                 label = line.get_label()
                 curve = label if label and not label.startswith("_") else f"line {k + 1}"

@@ -32,6 +32,7 @@ class QuietGearsExplorer(Explorer):
     """
 
     name = "quiet-gears"
+    draws_in_place = True  # the two panels' curves are made at the first drawing and updated after (issue 26)
 
     may_be_slow = True  # one steady state a redraw: 0.02-0.1 s, more where the teeth separate on a busy machine
 
@@ -54,6 +55,7 @@ class QuietGearsExplorer(Explorer):
             "load": slider(w.FloatSlider, "load [lbf]", float(round(self.case.transmitted_load / 4.4482216152605)), 20.0, 1500.0, 1.0),
             "speed": slider(w.FloatSlider, "pinion speed [rpm]", float(self.case.speed_rpm), 500.0, 20000.0, 100.0),
         }
+        self._drawings = None  # (QuietTransmissionErrorDrawing, PairLoadsDrawing), made at the first drawing
         figure = plt.figure(figsize=(11, 4.6))
         grid = figure.add_gridspec(1, 2, left=0.07, right=0.98, bottom=0.13, top=0.93, wspace=0.22)
         self.axes = {"transmission_error": figure.add_subplot(grid[0]), "dynamic_load": figure.add_subplot(grid[1])}
@@ -84,9 +86,14 @@ class QuietGearsExplorer(Explorer):
     def draw(self, result) -> str:
         relief, plain, cycle, response = result["relief"], result["plain"], result["cycle"], result["response"]
         cycles = {"no relief": plain} if relief.amount == 0 else {"no relief": plain, relief.label(): cycle}
-        figures.draw_quiet_transmission_error(self.axes["transmission_error"], cycles)
+        if self._drawings is None:
+            self._drawings = (figures.draw_quiet_transmission_error(self.axes["transmission_error"], cycles),
+                              figures.draw_pair_loads(self.axes["dynamic_load"], response, cycle))
+        else:
+            transmission_error, pair_loads = self._drawings
+            transmission_error.update(cycles)
+            pair_loads.update(response, cycle)
         self.axes["transmission_error"].set_title("loaded static transmission error", fontsize=10)
-        figures.draw_pair_loads(self.axes["dynamic_load"], response, cycle)
         self.axes["dynamic_load"].set_title(f"dynamic load over a mesh cycle at {response.speed_rpm:g} rpm", fontsize=10)
         micro = INCH * 1e-6
         rows = [

@@ -19,6 +19,7 @@ importable from this package::
 """
 
 from .style import FONT_SMALL, LBF, LBF_PER_IN, MICROINCH, ZONE_COLORS, mark_points
+from .in_place import HIDDEN_LABEL, set_curve, joined, refit_limits, LegendInPlace
 from .geometry import (ZONE_KINDS, POINT_ORDER, involute_from_tangency, line_of_action_frame, draw_involute, figure_involute, draw_roll_angle,
                        figure_roll_angle, draw_involutes_in_action, figure_involutes_in_action, draw_tooth_load, figure_tooth_load,
                        draw_meshing_cycle, draw_contact_zones, figure_meshing_cycle, draw_sliding_velocity, figure_sliding_velocity)
@@ -33,7 +34,8 @@ from .study import (draw_branches, figure_dynamic_factor, figure_response_surfac
 from .comparison import draw_comparison, figure_comparison, rating_curves
 from .quiet import (draw_profile_deviations, draw_pair_separation, figure_quiet_modification, figure_harris_map,
                     figure_relief_dynamic_factor, figure_best_relief, figure_contact_ratio_static, figure_contact_ratio_dynamic,
-                    figure_load_effect_with_relief, draw_quiet_transmission_error, draw_pair_loads, plot_bifurcation_diagram)
+                    figure_load_effect_with_relief, QuietTransmissionErrorDrawing, draw_quiet_transmission_error, PairLoadsDrawing,
+                    draw_pair_loads, plot_bifurcation_diagram)
 
 __all__ = [
     "FONT_SMALL",
@@ -42,6 +44,11 @@ __all__ = [
     "MICROINCH",
     "ZONE_COLORS",
     "mark_points",
+    "HIDDEN_LABEL",
+    "set_curve",
+    "joined",
+    "refit_limits",
+    "LegendInPlace",
     "ZONE_KINDS",
     "POINT_ORDER",
     "involute_from_tangency",
@@ -107,7 +114,9 @@ __all__ = [
     "figure_contact_ratio_static",
     "figure_contact_ratio_dynamic",
     "figure_load_effect_with_relief",
+    "QuietTransmissionErrorDrawing",
     "draw_quiet_transmission_error",
+    "PairLoadsDrawing",
     "draw_pair_loads",
     "plot_bifurcation_diagram",
 ]

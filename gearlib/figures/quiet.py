@@ -9,13 +9,14 @@ import numpy as np
 from matplotlib.figure import Figure
 
 from ..geometry import INCH
+from .in_place import LegendInPlace, refit_limits, set_curve
 from .style import FONT_SMALL, LBF, LBF_PER_IN, MICROINCH, mark_points
 
 __all__ = [
     "draw_profile_deviations", "draw_pair_separation", "figure_quiet_modification", "figure_harris_map",
     "figure_relief_dynamic_factor", "figure_best_relief", "figure_contact_ratio_static",
-    "figure_contact_ratio_dynamic", "figure_load_effect_with_relief", "draw_quiet_transmission_error",
-    "draw_pair_loads", "plot_bifurcation_diagram"
+    "figure_contact_ratio_dynamic", "figure_load_effect_with_relief", "QuietTransmissionErrorDrawing", "draw_quiet_transmission_error",
+    "PairLoadsDrawing", "draw_pair_loads", "plot_bifurcation_diagram"
 ]
 
 def draw_profile_deviations(ax, cycle):
@@ -219,34 +220,141 @@ def figure_load_effect_with_relief(table, design_load: float | None = None) -> F
     return fig
 
 
-def draw_quiet_transmission_error(ax, cycles: dict):
-    """The loaded static transmission error [µin] over one mesh cycle, against pinion roll angle [deg], one curve per cycle."""
-    for k, (label, cycle) in enumerate(cycles.items()):
-        ax.plot(np.degrees(cycle.roll_angle), cycle.transmission_error / MICROINCH, color="k" if k == 0 else f"C{k}",
-                lw=1.4 if k == 0 else 2.0, ls="--" if k == 0 else "-",
-                label=f"{label} (p-p {cycle.transmission_error_peak_to_peak / MICROINCH:.0f} µin)")
-    ax.set_xlabel("pinion roll angle of pair a [deg]")
-    ax.set_ylabel("static transmission error [µin]")
-    ax.set_ylim(bottom=0)
-    ax.legend(fontsize=FONT_SMALL, loc="lower center")
+class QuietTransmissionErrorDrawing:
+    """The curves of :func:`draw_quiet_transmission_error`, built once and updated in place.
+
+    The first curve (no relief) is black and dashed, the others solid in
+    ``C1``, ``C2``, ...; a curve is made when a cycle first needs it and
+    hidden while no cycle does.
+
+    Parameters
+    ----------
+    ax : matplotlib.axes.Axes
+        Target panel.
+
+    Attributes
+    ----------
+    lines : list of matplotlib.lines.Line2D
+        One per cycle drawn so far, in the order of the cycles.
+    legend : LegendInPlace
+        The panel's legend (lower centre).
+    """
+
+    def __init__(self, ax):
+        self.ax = ax
+        self.lines = []
+        self.legend = LegendInPlace(ax, fontsize=FONT_SMALL, loc="lower center")
+
+    def _line(self, k: int):
+        while len(self.lines) <= k:
+            n = len(self.lines)
+            self.lines.append(self.ax.plot([], [], color="k" if n == 0 else f"C{n}", lw=1.4 if n == 0 else 2.0, ls="--" if n == 0 else "-")[0])
+        return self.lines[k]
+
+    def update(self, cycles: dict) -> "QuietTransmissionErrorDrawing":
+        """Draw ``cycles`` (``{label: MeshCycle}``) instead of the cycles drawn before; returns the drawing."""
+        for k, (label, cycle) in enumerate(cycles.items()):
+            set_curve(self._line(k), np.degrees(cycle.roll_angle), cycle.transmission_error / MICROINCH,
+                      f"{label} (p-p {cycle.transmission_error_peak_to_peak / MICROINCH:.0f} µin)")
+        for line in self.lines[len(cycles):]:
+            set_curve(line, [], [])
+        ax = self.ax
+        ax.set_xlabel("pinion roll angle of pair a [deg]")
+        ax.set_ylabel("static transmission error [µin]")
+        refit_limits(ax)
+        ax.set_ylim(bottom=0)
+        self.legend.update()
+        return self
 
 
-def draw_pair_loads(ax, response, static_cycle=None):
-    """The dynamic load of each tooth pair and their sum [lb] over one mesh cycle, the static total dashed."""
-    roll = np.degrees(response.roll_angle)
-    ax.plot(roll, response.dynamic_load / LBF, color="k", lw=2.0, label=f"mesh, DF {response.dynamic_factor:.2f}")
-    for i, row in enumerate(np.atleast_2d(response.pair_load)):
-        if np.any(row != 0):
-            ax.plot(roll, row / LBF, lw=1.2, color=f"C{i}", label=f"pair {'abc'[i]}")
-    if response.separation.any():
-        ax.plot(roll[response.separation], response.dynamic_load[response.separation] / LBF, "x", color="C3", ms=5, label="teeth separate")
-    if static_cycle is not None:
-        ax.plot(np.degrees(static_cycle.roll_angle), static_cycle.load.sum(axis=0) / LBF, color="0.4", ls="--", lw=1.2, label="static")
-    ax.set_xlabel("pinion roll angle of pair a [deg]")
-    ax.set_ylabel("dynamic load [lb]")
-    low, high = ax.get_ylim()
-    ax.set_ylim(min(0.0, low), high + 0.35 * (high - min(0.0, low)))  # a band above the curves for the legend
-    ax.legend(fontsize=FONT_SMALL, loc="upper center", ncol=3)
+def draw_quiet_transmission_error(ax, cycles: dict) -> QuietTransmissionErrorDrawing:
+    """The loaded static transmission error [µin] over one mesh cycle, against pinion roll angle [deg], one curve per cycle.
+
+    Returns
+    -------
+    QuietTransmissionErrorDrawing
+        The curves, to be updated with other cycles (:meth:`~QuietTransmissionErrorDrawing.update`).
+    """
+    return QuietTransmissionErrorDrawing(ax).update(cycles)
+
+
+class PairLoadsDrawing:
+    """The curves of :func:`draw_pair_loads`, built once and updated in place.
+
+    Drawn in this order: the mesh load (black), one curve per tooth pair
+    (``C0``, ``C1``, ...; hidden while that pair carries nothing), crosses
+    where the teeth separate (hidden where they do not) and the static total
+    (dashed grey, hidden without a static cycle).  A pair beyond those of
+    the first response gets its curve when it first carries load.
+
+    Parameters
+    ----------
+    ax : matplotlib.axes.Axes
+        Target panel.
+    pairs : int
+        Tooth pairs to make curves for at once (the rows of the first response's ``pair_load``).
+
+    Attributes
+    ----------
+    mesh, separation, static : matplotlib.lines.Line2D
+        The mesh load, the separation crosses and the static total.
+    pair_lines : list of matplotlib.lines.Line2D
+        One per tooth pair, pair a first.
+    legend : LegendInPlace
+        The panel's legend (upper centre, three columns, in a band kept above the curves).
+    """
+
+    def __init__(self, ax, pairs: int):
+        self.ax = ax
+        self.mesh = ax.plot([], [], color="k", lw=2.0)[0]
+        self.pair_lines = [ax.plot([], [], lw=1.2, color=f"C{i}")[0] for i in range(pairs)]
+        self.separation = ax.plot([], [], "x", color="C3", ms=5)[0]
+        self.static = ax.plot([], [], color="0.4", ls="--", lw=1.2)[0]
+        self.legend = LegendInPlace(ax, fontsize=FONT_SMALL, loc="upper center", ncol=3)
+
+    def _pair_line(self, i: int):
+        while len(self.pair_lines) <= i:
+            self.pair_lines.append(self.ax.plot([], [], lw=1.2, color=f"C{len(self.pair_lines)}")[0])
+        return self.pair_lines[i]
+
+    def update(self, response, static_cycle=None) -> "PairLoadsDrawing":
+        """Draw ``response`` (and ``static_cycle``'s total, or none) instead of those drawn before; returns the drawing."""
+        roll = np.degrees(response.roll_angle)
+        set_curve(self.mesh, roll, response.dynamic_load / LBF, f"mesh, DF {response.dynamic_factor:.2f}")
+        rows = np.atleast_2d(response.pair_load)
+        for i, row in enumerate(rows):
+            line = self._pair_line(i)
+            if np.any(row != 0):
+                set_curve(line, roll, row / LBF, f"pair {'abc'[i]}")
+            else:
+                set_curve(line, [], [])
+        for line in self.pair_lines[len(rows):]:
+            set_curve(line, [], [])
+        apart = response.separation
+        set_curve(self.separation, roll[apart], response.dynamic_load[apart] / LBF, "teeth separate")
+        if static_cycle is not None:
+            set_curve(self.static, np.degrees(static_cycle.roll_angle), static_cycle.load.sum(axis=0) / LBF, "static")
+        else:
+            set_curve(self.static, [], [])
+        ax = self.ax
+        ax.set_xlabel("pinion roll angle of pair a [deg]")
+        ax.set_ylabel("dynamic load [lb]")
+        refit_limits(ax)
+        low, high = ax.get_ylim()
+        ax.set_ylim(min(0.0, low), high + 0.35 * (high - min(0.0, low)))  # a band above the curves for the legend
+        self.legend.update()
+        return self
+
+
+def draw_pair_loads(ax, response, static_cycle=None) -> PairLoadsDrawing:
+    """The dynamic load of each tooth pair and their sum [lb] over one mesh cycle, the static total dashed.
+
+    Returns
+    -------
+    PairLoadsDrawing
+        The curves, to be updated with another response (:meth:`~PairLoadsDrawing.update`).
+    """
+    return PairLoadsDrawing(ax, np.atleast_2d(response.pair_load).shape[0]).update(response, static_cycle)
 
 
 def plot_bifurcation_diagram(diagram, *others, labels=None, unstable_band=None, title: str | None = None) -> Figure:
