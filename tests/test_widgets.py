@@ -577,31 +577,45 @@ def _image(explorer):
     return mpimg.imread(io.BytesIO(explorer.render_png()))
 
 
-@pytest.mark.parametrize("builder", ["geometry", "stiffness", "lubrication", "dynamics", "quiet_gears"])
+# The explorers whose redraw solves speed sweeps (seconds each, refined) take a few moves instead of every
+# slider to both ends, their speed range among them, and end on that range.
+SWEEPING_MOVES = {
+    "comparison": (("load", 5000.0), ("speeds", (200.0, 25000.0)), ("agma_quality", 5), ("load", 100.0)),
+    "study": (("value", 0.3), ("speeds", (3000.0, 9000.0)), ("parameter", "transmitted_load"), ("value", 5000.0),
+              ("parameter", "tooth_stiffness_scale"), ("value", 2.0)),
+}
+
+
+@pytest.mark.parametrize("builder", ["geometry", "stiffness", "lubrication", "dynamics", "quiet_gears", "comparison", "study"])
 def test_a_redrawn_figure_equals_a_new_explorers(builder):
     """An explorer updates its figure in place or draws it anew (issues 13, 26);
     after the sliders went to their ends and a combination that cannot be made, the image is
-    pixel for pixel that of a new explorer built with the same values."""
+    pixel for pixel that of a new explorer built with the same values (drawn from scratch: the
+    first drawing of an explorer that draws in place)."""
     from gearlib import explorers
 
     build = getattr(explorers, f"{builder}_explorer")
     moved = build()
     sliders = {k: c for k, c in moved.controls.items() if hasattr(c, "max") and isinstance(c.value, (int, float))}
     start = moved.values()
+    moves = SWEEPING_MOVES.get(builder) or [(name, value) for name, slider in sliders.items() for value in (slider.max, slider.min)]
     messages = []
-    for name, slider in sliders.items():
-        for value in (slider.max, slider.min):
-            slider.value = value
-            moved.render_png()
-            messages.append(moved.message)
+    for name, value in moves:
+        moved.controls[name].value = value
+        moved.render_png()
+        messages.append(moved.message)
     if builder == "geometry":
         assert any(messages), "some extreme should be a pair that cannot be made (the message panels)"
     with moved.hold_updates():
         for name, value in start.items():
             moved.controls[name].value = value
+        if builder in SWEEPING_MOVES:  # on another speed range than the first drawing's: its limits are not the first ones
+            moved.controls["speeds"].value = dict(moves)["speeds"]
     name, slider = next(iter(sliders.items()))
     slider.value = (slider.value + slider.max) / 2 if isinstance(slider.value, float) else slider.value + 1
     fresh = build()
+    # An explorer that draws in place (issue 26) draws the new one's picture anew, on cleared panels, as at its first drawing.
+    fresh.draws_in_place = False
     with fresh.hold_updates():
         for key, value in moved.values().items():
             fresh.controls[key].value = value

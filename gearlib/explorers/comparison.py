@@ -27,6 +27,7 @@ class ComparisonExplorer(SweepingExplorer):
     """
 
     name = "comparison"
+    draws_in_place = True  # the curves are made at the first drawing and updated after (issue 26)
 
     def __init__(self, case=None, points: int = 100):
         from ..case import load_case
@@ -39,6 +40,7 @@ class ComparisonExplorer(SweepingExplorer):
             "agma_quality": make_slider(w.IntSlider, "AGMA Qv", int(self.case.accuracy.get("agma_quality", 11)), 5, 11, 1),
             "iso_grade": make_slider(w.IntSlider, "ISO 1328 grade", int(self.case.accuracy.get("iso_grade", 5)), 2, 10, 1),
         }
+        self._drawing = None  # the ComparisonDrawing, made at the first drawing
         figure = plt.figure(figsize=(9.5, 5.2))
         grid = figure.add_gridspec(1, 1, left=0.08, right=0.98, bottom=0.11, top=0.96)
         self.axes = {"comparison": figure.add_subplot(grid[0])}
@@ -81,7 +83,10 @@ class ComparisonExplorer(SweepingExplorer):
 
     def draw(self, result) -> str:
         sweep, ratings, calls, rest = result
-        figures.draw_comparison(self.axes["comparison"], sweep, ratings)
+        if self._drawing is None or not self.draws_in_place:  # (on panels just cleared)
+            self._drawing = figures.draw_comparison(self.axes["comparison"], sweep, ratings)
+        else:
+            self._drawing.update(sweep, ratings)
         k = int(np.argmax(sweep.dynamic_factor))
         rows = [("gearlib peak", f"DF {sweep.dynamic_factor[k]:.2f} at {sweep.speed_rpm[k]:.0f} rpm")]
         rows += [(label.split(" (")[0].split(",")[0], f"{ratio[k]:.2f} there") for label, ratio in figures.rating_curves(ratings).items()]

@@ -86,7 +86,7 @@ class QuietGearsExplorer(Explorer):
     def draw(self, result) -> str:
         relief, plain, cycle, response = result["relief"], result["plain"], result["cycle"], result["response"]
         cycles = {"no relief": plain} if relief.amount == 0 else {"no relief": plain, relief.label(): cycle}
-        if self._drawings is None:
+        if self._drawings is None or not self.draws_in_place:  # (on panels just cleared)
             self._drawings = (figures.draw_quiet_transmission_error(self.axes["transmission_error"], cycles),
                               figures.draw_pair_loads(self.axes["dynamic_load"], response, cycle))
         else:
