@@ -368,8 +368,9 @@ class Explorer:
         line's legend label, or ``line <k>``), ``x`` and ``y`` (the plotted
         values, in the axis units of the figure), ``x_label`` and ``y_label``
         (the axis labels, with their units).  What the figure shows, point for
-        point (hidden curves are left out): a student can plot it again or
-        compare it with a measurement.
+        point (hidden curves are left out, and the points that only separate
+        two pieces of one line, NaN in x and y): a student can plot it again
+        or compare it with a measurement.
 
         Returns
         -------
@@ -384,6 +385,9 @@ class Explorer:
                 x, y = (np.asarray(v, dtype=float) for v in line.get_data())
                 if x.size == 0 or not line.get_visible():  # (a curve an explorer that draws in place keeps hidden)
                     continue
+                if x.shape == y.shape:  # no row for a NaN point that only separates two pieces of one line
+                    piece = ~(np.isnan(x) & np.isnan(y))
+                    x, y = x[piece], y[piece]
                 label = line.get_label()
                 curve = label if label and not label.startswith("_") else f"line {k + 1}"
                 rows.append(pd.DataFrame({"panel": panel, "curve": curve, "x": x, "y": y,

@@ -72,6 +72,7 @@ class StudyExplorer(SweepingExplorer):
     """
 
     name = "study"
+    draws_in_place = True  # both sweeps' artists and the legend are made at the first drawing and updated after (issue 26)
 
     def __init__(self, case=None, points: int = 100):
         from ..case import load_case
@@ -87,6 +88,7 @@ class StudyExplorer(SweepingExplorer):
             "value": make_slider(w.FloatSlider, STUDY_SLIDERS["mesh_damping_ratio"][0], self.base_slider_value("mesh_damping_ratio"),
                                  *STUDY_SLIDERS["mesh_damping_ratio"][1:4]),
         }
+        self._drawing = None  # (BranchesDrawing of the base case, of the varied case, LegendInPlace), made at the first drawing
         figure = plt.figure(figsize=(9.5, 4.6))
         grid = figure.add_gridspec(1, 1, left=0.08, right=0.98, bottom=0.12, top=0.95)
         self.axes = {"sweep": figure.add_subplot(grid[0])}
@@ -157,13 +159,18 @@ class StudyExplorer(SweepingExplorer):
     def draw(self, result) -> str:
         ax = self.axes["sweep"]
         base, sweep, calls, rest = result
-        figures.draw_branches(ax, base, color="0.6", label="base case", lw=1.2, separation=False)
-        figures.draw_branches(ax, sweep, color="C0", label=sweep.label)
+        if self._drawing is None or not self.draws_in_place:  # (on a panel just cleared)
+            self._drawing = (figures.draw_branches(ax, base, color="0.6", label="base case", lw=1.2, separation=False),
+                             figures.draw_branches(ax, sweep, color="C0", label=sweep.label),
+                             figures.LegendInPlace(ax, fontsize=figures.FONT_SMALL, loc="upper right"))
+        else:
+            self._drawing[0].update(base)
+            self._drawing[1].update(sweep, sweep.label)
         ax.set_xlabel("pinion speed [rpm]")
         ax.set_ylabel("dynamic factor")
         ax.set_yscale("linear")
         figures.dynamic_factor_scale(ax, [base.dynamic_factor, sweep.dynamic_factor])
-        ax.legend(fontsize=figures.FONT_SMALL, loc="upper right")
+        self._drawing[2].update()
         rows = [(p.kind + " resonance", f"{p.speed_rpm:.0f} rpm, DF {p.dynamic_factor:.3f}") for p in sweep.peaks if p.kind != "other"]
         rows += [("two solutions", f"{low:.0f}-{high:.0f} rpm") for low, high in sweep.bands]
         if rest is not None:

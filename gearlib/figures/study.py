@@ -6,14 +6,108 @@ import matplotlib.pyplot as plt
 import numpy as np
 from matplotlib.figure import Figure
 
+from .in_place import joined, refit_limits, set_curve
 from .style import FONT_SMALL, ZONE_COLORS
 
 __all__ = [
-    "draw_branches", "figure_dynamic_factor", "figure_response_surface", "figure_response_contour",
+    "BranchesDrawing", "draw_branches", "figure_dynamic_factor", "figure_response_surface", "figure_response_contour",
     "LOG_SCALE_RATIO", "dynamic_factor_scale", "figure_parameter_effect", "draw_load_effect", "figure_load_effect"
 ]
 
-def draw_branches(ax, sweep, color="C0", label="gearlib", lw=2.0, separation=True, down_color=None, ls="-"):
+class BranchesDrawing:
+    """The artists of :func:`draw_branches`, built once and updated in place with another sweep.
+
+    Drawn in this order (a fixed set, whatever the sweep): the branch swept
+    up (or a one-direction sweep's line), the branch swept down where it
+    differs, the unstable orbits between the folds (one line, a NaN between
+    two pieces), the other stable branches (likewise), the jumps (one arrow
+    each, made when first needed, hidden when unused), the open circles of
+    the speeds without a stable period-1 orbit, and with ``separation`` the
+    ticks where the teeth separate.  What a sweep does not have is hidden
+    and out of the legend; the ticks' entry stays, as when they were drawn
+    anew each time.
+
+    Parameters
+    ----------
+    ax : matplotlib.axes.Axes
+        Target panel.
+    color, label, lw, separation, down_color, ls
+        As for :func:`draw_branches`.
+
+    Attributes
+    ----------
+    up, down, unstable, others, other_motion : matplotlib.lines.Line2D
+        The curves, in the order above.
+    jumps : list of matplotlib.text.Annotation
+        The jump arrows made so far.
+    separation : matplotlib.lines.Line2D or None
+        The separation ticks, or None without ``separation``.
+    """
+
+    def __init__(self, ax, color="C0", label="gearlib", lw=2.0, separation=True, down_color=None, ls="-"):
+        self.ax, self.color, self.label = ax, color, label
+        self.down_color = down_color or color
+        self.up = ax.plot([], [], color=color, lw=lw, ls=ls)[0]
+        self.down = ax.plot([], [], color=self.down_color, lw=lw, ls="--")[0]
+        self.unstable = ax.plot([], [], color="0.45", lw=0.8 * lw, ls=(0, (4, 3)))[0]
+        self.others = ax.plot([], [], color=self.down_color, lw=0.8 * lw, ls=":")[0]
+        self.jumps = []  # (annotations: drawn above the lines whenever they are made)
+        self.other_motion = ax.plot([], [], "o", mfc="none", mec=color, ms=4, lw=0)[0]
+        self.separation = None if not separation else ax.plot(
+            [], [], "|", color="C3", ms=6, transform=ax.get_xaxis_transform(), label="teeth separate (envelope)")[0]
+
+    def _jump(self, k: int):
+        while len(self.jumps) <= k:
+            self.jumps.append(self.ax.annotate("", xy=(0.0, 0.0), xytext=(0.0, 0.0),
+                                               arrowprops=dict(arrowstyle="-|>", color=self.color, lw=1.0, shrinkA=0, shrinkB=0)))
+        return self.jumps[k]
+
+    def update(self, sweep, label: str | None = None) -> "BranchesDrawing":
+        """Draw ``sweep`` instead of the sweep drawn before, labelled ``label`` (default: the label given when built).
+
+        The panel's limits are fitted to the visible curves again (autoscaling on).
+        Returns the drawing.
+        """
+        label = self.label if label is None else label
+        order = np.argsort(sweep.speed_rpm, kind="stable")
+        speed = sweep.speed_rpm[order]
+        two_way = sweep.up is not None and sweep.down is not None
+        if not two_way:
+            set_curve(self.up, speed, sweep.dynamic_factor[order], label)
+            for line in (self.down, self.unstable, self.others):
+                set_curve(line, [], [])
+            jumps = ()
+        else:
+            set_curve(self.up, speed, sweep.up.dynamic_factor[order], f"{label}, swept up")
+            apart = sweep.runs_differ[order]
+            if apart.any():
+                set_curve(self.down, speed, np.where(apart, sweep.down.dynamic_factor[order], np.nan), f"{label}, swept down")
+            else:
+                set_curve(self.down, [], [])
+            set_curve(self.unstable, *joined((speeds, factors) for speeds, factors, _stable in sweep.unstable),
+                      f"{label}, unstable orbits between the folds")
+            set_curve(self.others, *joined((other.speed_rpm, np.where(other.converged & other.stable, other.dynamic_factor, np.nan))
+                                           for other in sweep.others), f"{label}, other stable branch")
+            jumps = sweep.jumps
+        for k, jump in enumerate(jumps):
+            arrow = self._jump(k)
+            arrow.xy = (jump.speed_rpm, jump.dynamic_factor_after)
+            arrow.set_position((jump.speed_rpm, jump.dynamic_factor_before))
+            arrow.arrow_patch.set_color(self.color if jump.direction == "up" else self.down_color)
+            arrow.set_visible(True)
+        for arrow in self.jumps[len(jumps):]:
+            arrow.set_visible(False)
+        other_motion = np.zeros(sweep.speed_rpm.size, bool) if sweep.response_type is None else sweep.response_type != "period-1"
+        set_curve(self.other_motion, sweep.speed_rpm[other_motion], sweep.dynamic_factor[other_motion],
+                  "no stable period-1 orbit: period-k or not periodic (envelope)")
+        if self.separation is not None:
+            sep = sweep.separated
+            self.separation.set_data(sweep.speed_rpm[sep], np.full(int(sep.sum()), 0.02))
+        refit_limits(self.ax)
+        return self
+
+
+def draw_branches(ax, sweep, color="C0", label="gearlib", lw=2.0, separation=True, down_color=None, ls="-") -> BranchesDrawing:
     """Dynamic factor against speed: each branch of a two-way sweep, and its jumps.
 
     The branch swept up is drawn in ``ls`` (solid); where the branch swept
@@ -27,35 +121,13 @@ def draw_branches(ax, sweep, color="C0", label="gearlib", lw=2.0, separation=Tru
     envelope of a motion that is not periodic).  A one-direction
     sweep is one line.  With ``separation``, a tick along the bottom marks
     each speed where the teeth separate (on the envelope).
+
+    Returns
+    -------
+    BranchesDrawing
+        The artists, to be updated with another sweep (:meth:`~BranchesDrawing.update`).
     """
-    down_color = down_color or color
-    order = np.argsort(sweep.speed_rpm, kind="stable")
-    speed = sweep.speed_rpm[order]
-    if sweep.up is None or sweep.down is None:
-        ax.plot(speed, sweep.dynamic_factor[order], color=color, lw=lw, ls=ls, label=label)
-    else:
-        ax.plot(speed, sweep.up.dynamic_factor[order], color=color, lw=lw, ls=ls, label=f"{label}, swept up")
-        apart = sweep.runs_differ[order]
-        if apart.any():
-            ax.plot(speed, np.where(apart, sweep.down.dynamic_factor[order], np.nan), color=down_color, lw=lw, ls="--",
-                    label=f"{label}, swept down")
-        for k, (speeds, factors, stable) in enumerate(sweep.unstable):
-            ax.plot(speeds, factors, color="0.45", lw=0.8 * lw, ls=(0, (4, 3)), label=f"{label}, unstable orbits between the folds" if k == 0 else None)
-        for k, other in enumerate(sweep.others):
-            ax.plot(other.speed_rpm, np.where(other.converged & other.stable, other.dynamic_factor, np.nan), color=down_color,
-                    lw=0.8 * lw, ls=":", label=f"{label}, other stable branch" if k == 0 else None)
-        for jump in sweep.jumps:
-            ax.annotate("", xy=(jump.speed_rpm, jump.dynamic_factor_after), xytext=(jump.speed_rpm, jump.dynamic_factor_before),
-                        arrowprops=dict(arrowstyle="-|>", color=color if jump.direction == "up" else down_color, lw=1.0, shrinkA=0, shrinkB=0))
-    if sweep.response_type is not None:
-        other_motion = sweep.response_type != "period-1"
-        if other_motion.any():
-            ax.plot(sweep.speed_rpm[other_motion], sweep.dynamic_factor[other_motion], "o", mfc="none", mec=color, ms=4, lw=0,
-                    label="no stable period-1 orbit: period-k or not periodic (envelope)")
-    if separation:
-        sep = sweep.separated
-        ax.plot(sweep.speed_rpm[sep], np.full(int(sep.sum()), 0.02), "|", color="C3", ms=6, transform=ax.get_xaxis_transform(),
-                label="teeth separate (envelope)")
+    return BranchesDrawing(ax, color, label, lw, separation, down_color, ls).update(sweep)
 
 
 def figure_dynamic_factor(sweep, critical_speeds=None, label: str = "gearlib", compare=None, title: str | None = None) -> Figure:
