@@ -43,25 +43,103 @@ Rotational speeds in a frequency unit mean revolutions: ``"16.6667 Hz"``,
 ``"16.6667 rev/s"`` and ``"16.6667 rps"`` are all 1000 rpm, and
 ``"104.72 rad/s"`` is 1000 rpm too.  (pint alone would read Hz as radians
 per second, 2 pi times too slow.)
+
+pint at first need
+------------------
+Importing pint and building its registry takes about 0.4 s, most of a
+``gearlib run``'s start.  A value in a bare unit of its quantity, or in one of
+the few units of :data:`COMMON_FACTORS` (``"16 microinch"``, ``"210 GPa"``),
+is converted with the factor pint gives for it, so it reads to the same float,
+bit for bit, without pint; any other unit, and every error message about a
+unit, goes through pint (:func:`unit_registry`, built at its first use).
+``gearlib.units.ureg`` is that registry too.
 """
 
 from __future__ import annotations
 
 import decimal
+import functools
 import math
 import numbers
 import re
 from dataclasses import dataclass
+from typing import TYPE_CHECKING
 
 import numpy as np
-import pint
 
-ureg = pint.UnitRegistry()
-ureg.define("rpm = revolution / minute")
-ureg.define("rev = revolution")
-ureg.define("rps = revolution / second")
+if TYPE_CHECKING:
+    import pint
 
 UNIT_SYSTEMS = ("US", "SI")
+
+
+@functools.cache
+def unit_registry() -> pint.UnitRegistry:
+    """pint's unit registry with gearlib's ``rpm``, ``rev`` and ``rps``, built at its first use.
+
+    The module attribute ``ureg`` is this registry (:pep:`562`): importing
+    :mod:`gearlib.units` does not import pint.
+    """
+    import pint
+
+    registry = pint.UnitRegistry()
+    registry.define("rpm = revolution / minute")
+    registry.define("rev = revolution")
+    registry.define("rps = revolution / second")
+    return registry
+
+
+def __getattr__(name: str):
+    if name == "ureg":
+        return unit_registry()
+    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
+
+
+COMMON_FACTORS: dict[tuple[str, str], float] = {
+    # bare units of the quantities below, in both unit systems
+    ("", ""): 1.0,
+    ("1/Pa", "1/Pa"): 1.0,
+    ("1/psi", "1/Pa"): 0.0001450377377302092,
+    ("1/in", "1/in"): 1.0,
+    ("N", "N"): 1.0,
+    ("lbf", "N"): 4.4482216152605005,
+    ("N*m", "N*m"): 1.0,
+    ("lbf*in", "N*m"): 0.11298482902761671,
+    ("N*m/rad", "N*m/rad"): 1.0,
+    ("lbf*in/rad", "N*m/rad"): 0.11298482902761671,
+    ("N/m", "N/m"): 1.0,
+    ("lbf/in", "N/m"): 175.12683524647645,
+    ("Pa", "Pa"): 1.0,
+    ("psi", "Pa"): 6894.7572931683635,
+    ("Pa*s", "Pa*s"): 1.0,
+    ("reyn", "Pa*s"): 6894.7572931683635,
+    ("kg*m**2", "kg*m**2"): 1.0,
+    ("lbf*in*s**2", "kg*m**2"): 0.11298482902761671,
+    ("kg/m**3", "kg/m**3"): 1.0,
+    ("lb/in**3", "kg/m**3"): 27679.90471020313,
+    ("in", "m"): 0.0254,
+    ("m", "m"): 1.0,
+    ("mm", "m"): 0.001,
+    ("deg", "rad"): 0.017453292519943295,
+    ("rpm", "rpm"): 1.0,
+    # single unit names case files often write
+    ("um", "m"): 1e-06,
+    ("µm", "m"): 1e-06,
+    ("microinch", "m"): 2.5399999999999996e-08,
+    ("thou", "m"): 2.5399999999999997e-05,
+    ("MPa", "Pa"): 1000000.0,
+    ("GPa", "Pa"): 1000000000.0,
+    ("ksi", "Pa"): 6894757.293168363,
+}
+"""(unit as written, core unit) -> the factor pint converts it with. [core unit per unit]
+
+pint converts a value of a multiplicative unit as ``value * factor``, with
+one factor for each pair of units; these are pint's own factors, written out
+so that a case file in these units reads without pint, to the same float bit
+for bit (``tests/test_units.py`` checks each against pint, both as a bare
+unit and as written in a string).  Any other spelling (``"lbf in"``,
+``"inch"``) goes through pint.
+"""
 
 
 @dataclass(frozen=True)
@@ -85,7 +163,7 @@ class Quantity:
     @property
     def dimensionality(self):
         """pint dimensionality of the quantity."""
-        return ureg(self.si_unit).dimensionality
+        return unit_registry()(self.si_unit).dimensionality
 
 
 def _same(unit: str) -> dict:
@@ -170,6 +248,7 @@ def parse_unit(text: str) -> pint.Unit:
     UnitError
         If the text is not of that form, or names a unit pint does not know.
     """
+    ureg = unit_registry()
     rest = text.strip()
     unit = ureg.dimensionless
     divide = False
@@ -221,7 +300,7 @@ class ParsedValue:
 
 def _is_rotation(unit: pint.Unit) -> bool:
     """Whether a unit of 1/time carries an angle (rad/s, rpm) rather than being a bare frequency (Hz, 1/s)."""
-    root_units = dict(ureg.Quantity(1.0, unit).to_root_units().unit_items())
+    root_units = dict(unit_registry().Quantity(1.0, unit).to_root_units().unit_items())
     return "radian" in root_units
 
 
@@ -252,7 +331,7 @@ def parse_value(value, quantity: Quantity, unit_system: str) -> ParsedValue:
     """
     written = None
     if is_real_number(value):
-        magnitude, unit = _finite_float(value, quantity), ureg.parse_units(quantity.bare_unit[unit_system])
+        magnitude, unit_text = _finite_float(value, quantity), quantity.bare_unit[unit_system]
     elif isinstance(value, str):
         match = _VALUE_PATTERN.fullmatch(value)
         if match is None:
@@ -263,29 +342,40 @@ def parse_value(value, quantity: Quantity, unit_system: str) -> ParsedValue:
         magnitude = _finite_float(match.group("number"), quantity, value)
         unit_text = match.group("unit").strip()
         if not unit_text:
-            unit = ureg.parse_units(quantity.bare_unit[unit_system])
+            unit_text = quantity.bare_unit[unit_system]
         elif quantity is DIMENSIONLESS:
             raise UnitError(f"expected a plain number; got {excerpt(value)}")
         else:
-            try:
-                unit = parse_unit(unit_text)
-            except UnitError as exc:
-                raise UnitError(f"cannot read {excerpt(value)} as a {quantity.name}: {exc}") from None
             written = unit_text
     else:
         raise UnitError(f"expected a number or a string with a unit; got {excerpt(value)}")
-    if written is not None and quantity is SPEED and unit.dimensionality == ureg.Hz.dimensionality and not _is_rotation(unit):
-        unit = unit * ureg.revolution  # a frequency of rotation: revolutions per unit time
-    if unit.dimensionality != quantity.dimensionality:
-        raise UnitError(
-            f"expected {_article(quantity.name)} {quantity.name}; got {excerpt(value)}, and {f'{unit:~}' or 'dimensionless'} is not a unit of {quantity.name}"
-        )
-    si = float(ureg.Quantity(magnitude, unit).to(quantity.si_unit).magnitude)
+    factor = COMMON_FACTORS.get((unit_text, quantity.si_unit))
+    si = magnitude * factor if factor is not None else _si_by_pint(magnitude, unit_text, written is not None, value, quantity)
     if not math.isfinite(si):
         raise UnitError(f"expected a finite {quantity.name}; got {excerpt(value)}, which is out of range in SI")
     if si == 0 and magnitude != 0:
         raise UnitError(f"{excerpt(value)} is too small to be a {quantity.name} (it underflows to 0 in SI)")
     return ParsedValue(si, written)
+
+
+def _si_by_pint(magnitude: float, unit_text: str, written: bool, value, quantity: Quantity) -> float:
+    """``magnitude`` of the unit ``unit_text`` in the quantity's core unit, by pint: a unit as written (``written``)
+    is parsed by :func:`parse_unit`, a bare unit by pint."""
+    ureg = unit_registry()
+    if not written:
+        unit = ureg.parse_units(unit_text)
+    else:
+        try:
+            unit = parse_unit(unit_text)
+        except UnitError as exc:
+            raise UnitError(f"cannot read {excerpt(value)} as a {quantity.name}: {exc}") from None
+        if quantity is SPEED and unit.dimensionality == ureg.Hz.dimensionality and not _is_rotation(unit):
+            unit = unit * ureg.revolution  # a frequency of rotation: revolutions per unit time
+    if unit.dimensionality != quantity.dimensionality:
+        raise UnitError(
+            f"expected {_article(quantity.name)} {quantity.name}; got {excerpt(value)}, and {f'{unit:~}' or 'dimensionless'} is not a unit of {quantity.name}"
+        )
+    return float(ureg.Quantity(magnitude, unit).to(quantity.si_unit).magnitude)
 
 
 def to_si(value, quantity: Quantity, unit_system: str) -> float:

@@ -112,3 +112,50 @@ def test_values_that_underflow_to_zero_are_refused(text):
     # Issue 12 fuzz corpus: "1e-400 mm" read as 0 would be a silent zero backlash.
     with pytest.raises(u.UnitError, match="underflows"):
         u.to_si(text, u.LENGTH, "US" if isinstance(text, float) else "SI")
+
+
+def test_common_factors_are_pints_own():
+    # gearlib.units.COMMON_FACTORS reads these units without pint: each factor must be the one pint converts with,
+    # both for the unit as a bare unit (pint's parser) and as written in a string (gearlib's parse_unit), each on a
+    # fresh registry (pint caches a factor per pair of units).
+    u.unit_registry.cache_clear()
+    try:
+        for (unit, core), factor in u.COMMON_FACTORS.items():
+            ureg = u.unit_registry()
+            assert ureg.Quantity(1.0, ureg.parse_units(unit)).to(core).magnitude == factor, (unit, core)
+        u.unit_registry.cache_clear()
+        for (unit, core), factor in u.COMMON_FACTORS.items():
+            if unit:
+                assert u.ureg.Quantity(1.0, u.parse_unit(unit)).to(core).magnitude == factor, (unit, core)
+    finally:
+        u.unit_registry.cache_clear()
+
+
+QUANTITIES = [q for q in vars(u).values() if isinstance(q, u.Quantity)]
+MAGNITUDES = [1.0, -3.0, 0.02947, 36, 30e6, 0.283, 10081, 3.5355e6, 1e-300, 5e-324, 1.7e308, 0.1 + 0.2]
+
+
+@pytest.mark.parametrize("quantity", QUANTITIES, ids=lambda q: q.name)
+def test_values_read_without_pint_are_the_same_floats_as_with_it(quantity, monkeypatch):
+    # Bit for bit: every bare number, and every string in a unit of COMMON_FACTORS, against pint alone.
+    def read(value, system):
+        try:
+            return u.to_si(value, quantity, system)
+        except u.UnitError as exc:
+            return str(exc)
+
+    values = [(m, s) for m in MAGNITUDES for s in u.UNIT_SYSTEMS]
+    values += [(f"{m!r} {unit}", "SI") for m in MAGNITUDES for (unit, core) in u.COMMON_FACTORS if unit and core == quantity.si_unit]
+    fast = [read(v, s) for v, s in values]
+    monkeypatch.setattr(u, "COMMON_FACTORS", {})
+    assert fast == [read(v, s) for v, s in values]
+
+
+def test_importing_units_and_reading_bare_numbers_imports_no_pint():
+    import subprocess
+    import sys
+
+    code = ("import sys\nfrom gearlib import units as u\n"
+            "assert u.to_si(1.0, u.LENGTH, 'US') == 0.0254 and u.to_si('16 microinch', u.LENGTH, 'US') > 0\n"
+            "print('pint' in sys.modules)")
+    assert subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True).stdout.strip() == "False"
