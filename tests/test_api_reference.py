@@ -130,19 +130,31 @@ def test_no_object_is_described_twice(api_page):
 
 def test_no_module_outside_a_package_imports_its_private_names():
     """Issue 26: what one room uses of another is public and documented.  No gearlib module outside
-    gearlib.dynamics imports a private name (a leading underscore) from it; the numerical core never imports
-    the presentation layer (plotting, widgets)."""
+    gearlib.dynamics imports a private name (a leading underscore) from it; no module at all, the packages' own
+    rooms included, imports one from gearlib.case or gearlib.ratings; the numerical core never imports the
+    presentation layer (plotting, widgets)."""
     import ast
     from pathlib import Path
 
     root = Path(__file__).resolve().parents[1] / "gearlib"
     offences = []
-    for path in sorted(root.glob("*.py")):
+    for path in sorted(root.rglob("*.py")):
+        package = path.parent.relative_to(root).parts[:1]  # ("dynamics",) for gearlib/dynamics/kernel.py
         for node in ast.walk(ast.parse(path.read_text(encoding="utf-8"))):
-            if isinstance(node, ast.ImportFrom) and node.module and node.module.split(".")[0] == "dynamics" and node.level == 1:
-                offences += [f"{path.name}: from .{node.module} import {a.name}" for a in node.names if a.name.startswith("_")]
+            if not isinstance(node, ast.ImportFrom) or node.level == 0:
+                continue
+            base = package[: len(package) + 1 - node.level] if node.level <= len(package) + 1 else ()
+            target = (*base, *(node.module or "").split(".")) if node.module else base
+            private = [a.name for a in node.names if a.name.startswith("_") and a.name != "__version__"]
+            from_outside = target[:1] == ("dynamics",) and package != ("dynamics",)
+            if private and (from_outside or target[:1] in (("case",), ("ratings",))):
+                offences.append(f"{path.relative_to(root)}: from {'.' * node.level}{node.module or ''} import {', '.join(private)}")
     assert not offences, offences
     core = ["geometry", "stiffness", "mesh", "modification", "lubrication", "shafts", "modal", "study", "ratings", "quiet"]
     for name in core:
-        text = (root / f"{name}.py").read_text(encoding="utf-8")
-        assert "from .plotting" not in text and "from .widgets" not in text, name
+        files = [root / f"{name}.py"] if (root / f"{name}.py").exists() else sorted((root / name).glob("*.py"))
+        assert files, name
+        for path in files:
+            text = path.read_text(encoding="utf-8")
+            assert "from .plotting" not in text and "from .widgets" not in text, path
+            assert "from ..plotting" not in text and "from ..widgets" not in text, path

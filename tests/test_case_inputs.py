@@ -396,15 +396,15 @@ def test_no_headline_dynamic_factor_comes_from_a_solution_that_is_not_stable():
     says that no stable motion was found."""
     import dataclasses
 
-    from gearlib.case import _headline_response
+    from gearlib.case import headline_response
     from gearlib.dynamics import steady_state
     from gearlib.study import Solutions
 
     system = loads_case(BASE, "case.toml").gear_system()
     stable = steady_state(system, 1000.0)
-    assert _headline_response(Solutions(stable))["dynamic_factor"] == stable.dynamic_factor
+    assert headline_response(Solutions(stable))["dynamic_factor"] == stable.dynamic_factor
     unstable = dataclasses.replace(stable, stable=False)
-    headline = _headline_response(Solutions(unstable))
+    headline = headline_response(Solutions(unstable))
     assert headline["dynamic_factor"] is None and headline["unstable_dynamic_factor"] == stable.dynamic_factor
 
 
