@@ -8,7 +8,7 @@ source tree and runs ``gearlib run nasa-baseline`` through the new environment's
 No network is used: the wheel is built without build isolation (the running environment's setuptools), and the new
 environment gets gearlib's dependencies from the running environment's site-packages through a ``.pth`` file.  A path
 line in a ``.pth`` file only adds the folder to ``sys.path``; the ``.pth`` files inside it (an editable gearlib's) are
-not processed, so the only gearlib the new environment sees is the wheel's.  Measured on this machine: about 20 s,
+not processed, so the only gearlib the new environment sees is the wheel's.  Measured on this machine: 18-31 s,
 most of it numba compiling the kernels ``run`` calls (the new environment's cache is cold).
 """
 
