@@ -703,3 +703,36 @@ def test_deferred_collection_restores_the_collector():
         assert not gc.isenabled()
     finally:
         (gc.enable if was else gc.disable)()
+
+
+# Issue 26: states each explorer that draws in place goes through (control values, one state a step): a higher
+# contact ratio (more pairs, other zones and legend entries), a pair that cannot be made, and back.
+IN_PLACE_MOVES = {
+    "geometry": [{"addendum": 1.4, "pressure_angle": 14.5}, {"teeth_pinion": 8}, {"teeth_pinion": 36, "teeth_gear": 200},
+                 {"pitch_system": "module"}, {"addendum": 1.0, "pressure_angle": 25.0, "speed": 10000.0}],
+    "stiffness": [{"pressure_angle": 15.0, "teeth_pinion": 120, "teeth_gear": 200}, {"tip_relief": 2000.0},
+                  {"teeth_pinion": 16, "pressure_angle": 30.0}, {"spacing_error": -1000.0, "load": 50.0}],
+    "lubrication": [{"speed": 30000.0, "model": "buckingham"}, {"roughness": 64.0, "viscosity": 1.0},
+                    {"model": "constant", "load": 10000.0}, {"speed": 100.0, "model": "none"}],
+    "dynamics": [{"speed": 9000.0}, {"backlash": 0.0, "mesh_damping": 0.3}, {"speed": 2000.0, "load": 50.0}],
+}
+
+
+@pytest.mark.parametrize("builder", sorted(IN_PLACE_MOVES))
+def test_an_updated_figure_equals_one_drawn_anew(builder):
+    """An explorer that draws in place (issue 26), after each move, shows pixel for pixel what the same explorer
+    shows when it clears its panels and draws them anew (``draws_in_place`` off), and saves the same curves."""
+    from gearlib import explorers
+
+    build = getattr(explorers, f"{builder}_explorer")
+    in_place, anew = build(), build()
+    assert type(in_place).draws_in_place
+    anew.draws_in_place = False
+    for values in IN_PLACE_MOVES[builder]:
+        for explorer in (in_place, anew):
+            with explorer.hold_updates():
+                for name, value in values.items():
+                    explorer.controls[name].value = value
+        assert in_place.message == anew.message
+        np.testing.assert_array_equal(_image(in_place), _image(anew), err_msg=str(values))
+        assert in_place.figure_data().equals(anew.figure_data()), values

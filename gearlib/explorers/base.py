@@ -381,7 +381,7 @@ class Explorer:
             panel = ax.get_title() or name
             for k, line in enumerate(ax.get_lines()):
                 x, y = (np.asarray(v, dtype=float) for v in line.get_data())
-                if x.size == 0:
+                if x.size == 0 or not line.get_visible():  # (a drawing's unused or hidden lines)
                     continue
                 label = line.get_label()
                 curve = label if label and not label.startswith("_") else f"line {k + 1}"

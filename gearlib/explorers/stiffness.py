@@ -33,6 +33,8 @@ class StiffnessExplorer(Explorer):
     """
 
     name = "stiffness"
+    draws_in_place = True
+    pair_slots = 4  # two cycles of a contact ratio below 3 (the mesh model's limit): at most 4 tooth pairs
 
     def __init__(self, pair: GearPair | None = None, transmitted_load: float = 1000.0 * 4.4482216152605):
         base = pair or GearPair(SpurGear.from_diametral_pitch(36, 8, name="pinion"), SpurGear.from_diametral_pitch(36, 8))
@@ -56,6 +58,7 @@ class StiffnessExplorer(Explorer):
         grid = figure.add_gridspec(2, 1, left=0.1, right=0.98, bottom=0.08, top=0.97, hspace=0.08)
         self.axes = {"stiffness": figure.add_subplot(grid[0])}
         self.axes["load"] = figure.add_subplot(grid[1], sharex=self.axes["stiffness"])
+        self._drawing = None  # the figures.StiffnessDrawing, made at the first drawing
         self._finish(
             figure,
             lambda e: [
@@ -114,8 +117,12 @@ class StiffnessExplorer(Explorer):
 
     def draw(self, result) -> str:
         cycle, notes = result
-        figures.draw_stiffness_and_load_sharing(self.axes["stiffness"], self.axes["load"], cycle, cycles=2)
-        self.axes["stiffness"].tick_params(labelbottom=False)
+        if self.draws_in_place and self._drawing is not None:
+            self._drawing.update(cycle)
+        else:
+            self._drawing = figures.draw_stiffness_and_load_sharing(self.axes["stiffness"], self.axes["load"], cycle, cycles=2,
+                                                                    pair_slots=self.pair_slots)
+            self.axes["stiffness"].tick_params(labelbottom=False)
         k = cycle.mesh_stiffness / figures.LBF_PER_IN
         te = cycle.transmission_error / INCH * 1e6
         rows = [

@@ -18,13 +18,13 @@ importable from this package::
     gf.figure_involute()
 """
 
-from .style import FONT_SMALL, LBF, LBF_PER_IN, MICROINCH, ZONE_COLORS, mark_points
+from .style import FONT_SMALL, LBF, LBF_PER_IN, MICROINCH, ZONE_COLORS, mark_points, PointMarks, legend_rows, show_legend_entries
 from .geometry import (ZONE_KINDS, POINT_ORDER, involute_from_tangency, line_of_action_frame, draw_involute, figure_involute, draw_roll_angle,
                        figure_roll_angle, draw_involutes_in_action, figure_involutes_in_action, draw_tooth_load, figure_tooth_load,
                        draw_meshing_cycle, draw_contact_zones, figure_meshing_cycle, draw_sliding_velocity, figure_sliding_velocity)
 from .stiffness import (COMPONENT_COLORS, draw_segment_model, figure_segment_model, draw_fillet_foundation, figure_fillet_foundation,
                         draw_normalized_deformation, figure_normalized_deformation, figure_stiffness_comparison, mesh_cycles_series,
-                        draw_stiffness_and_load_sharing, figure_stiffness_and_load_sharing)
+                        draw_stiffness_and_load_sharing, StiffnessDrawing, figure_stiffness_and_load_sharing)
 from .lubrication import (REGIME_COLORS, MODEL_COLORS, along_path, draw_regimes, figure_regimes, draw_friction_along_path,
                           figure_friction_coefficient, draw_friction_torques, figure_friction_torques, draw_film_along_path)
 from .dynamics import (figure_model_schematic, figure_flow_chart, figure_mode_shapes, draw_dynamic_load, along_path_static, figure_dynamic_load)
@@ -42,6 +42,9 @@ __all__ = [
     "MICROINCH",
     "ZONE_COLORS",
     "mark_points",
+    "PointMarks",
+    "legend_rows",
+    "show_legend_entries",
     "ZONE_KINDS",
     "POINT_ORDER",
     "involute_from_tangency",
@@ -69,6 +72,7 @@ __all__ = [
     "figure_stiffness_comparison",
     "mesh_cycles_series",
     "draw_stiffness_and_load_sharing",
+    "StiffnessDrawing",
     "figure_stiffness_and_load_sharing",
     "REGIME_COLORS",
     "MODEL_COLORS",

@@ -7,13 +7,13 @@ import numpy as np
 from matplotlib.figure import Figure
 
 from ..geometry import INCH
-from .style import FONT_SMALL, LBF_PER_IN
+from .style import FONT_SMALL, LBF_PER_IN, show_legend_entries
 
 __all__ = [
     "COMPONENT_COLORS", "draw_segment_model", "figure_segment_model", "draw_fillet_foundation",
     "figure_fillet_foundation", "draw_normalized_deformation", "figure_normalized_deformation",
     "figure_stiffness_comparison", "mesh_cycles_series", "draw_stiffness_and_load_sharing",
-    "figure_stiffness_and_load_sharing"
+    "StiffnessDrawing", "figure_stiffness_and_load_sharing"
 ]
 
 COMPONENT_COLORS = {
@@ -259,7 +259,7 @@ def mesh_cycles_series(cycle, cycles: int = 3):
     return roll, stiffness, load
 
 
-def draw_stiffness_and_load_sharing(ax_stiffness, ax_load, cycle, cycles: int = 3):
+def draw_stiffness_and_load_sharing(ax_stiffness, ax_load, cycle, cycles: int = 3, pair_slots: int | None = None) -> "StiffnessDrawing":
     """Draw Figure II.14: stiffness and load sharing over successive mesh cycles.
 
     Parameters
@@ -270,37 +270,120 @@ def draw_stiffness_and_load_sharing(ax_stiffness, ax_load, cycle, cycles: int = 
         One mesh cycle.
     cycles : int
         Number of cycles shown.
+    pair_slots : int or None
+        Tooth pairs the drawing makes curves for (default: those of
+        ``cycle``); a live explorer makes room for the most any cycle it
+        draws may have, so that an update keeps the drawing order.
+
+    Returns
+    -------
+    StiffnessDrawing
+        The artists, which :meth:`StiffnessDrawing.update` redraws for another cycle.
     """
-    roll, stiffness, load = mesh_cycles_series(cycle, cycles)
-    deg = np.degrees(roll)
-    letters = "abcdefgh"
-    order = list(range(stiffness.shape[0] - 1, cycles - 1, -1)) + list(range(cycles))  # the earliest pair first
-    for label, row in zip(letters, order):
-        on = stiffness[row] > 0
-        k = np.where(on, stiffness[row], np.nan) / LBF_PER_IN / 1e6
-        ax_stiffness.plot(deg, k, lw=1.2, label=f"pair {label}")
-        share = np.where(on, load[row] / cycle.transmitted_load, np.nan)
-        ax_load.plot(deg, share, lw=1.5, label=f"pair {label}")
-    total = np.where(load > 0, stiffness, 0.0).sum(axis=0) / LBF_PER_IN / 1e6
-    ax_stiffness.plot(deg, total, color="k", lw=2, label="mesh stiffness (loaded pairs)")
-    pitch_roll = np.degrees(cycle.pair.base_pitch / cycle.pair.pinion.base_radius)
-    rb1 = cycle.pair.pinion.base_radius
-    pts = cycle.pair.line_of_action_points
-    for k in range(cycles):
-        for key, value in pts.items():
-            at = np.degrees((value - pts["A"]) / rb1) + np.degrees(cycle.roll_angle[0]) + k * pitch_roll
-            if at <= deg[-1]:
-                for ax in (ax_stiffness, ax_load):
-                    ax.axvline(at, color="0.75", lw=0.5, ls="--")
+    return StiffnessDrawing(ax_stiffness, ax_load, cycle, cycles, pair_slots)
+
+
+class StiffnessDrawing:
+    """Figure II.14 drawn on two axes (:func:`draw_stiffness_and_load_sharing`), updated in place.
+
+    Built once with a curve per tooth pair (``pair_slots`` of them, those a
+    cycle does not have hidden), the mesh stiffness, and the points A-D of
+    every cycle on both axes; :meth:`update` gives them another cycle's data
+    and sets the limits.
+
+    Attributes
+    ----------
+    stiffness_lines, load_lines : list of matplotlib.lines.Line2D
+        Each pair's stiffness and load share, pair a first.
+    total : matplotlib.lines.Line2D
+        The mesh stiffness of the loaded pairs.
+    marks : list of (matplotlib.lines.Line2D, matplotlib.lines.Line2D)
+        For each cycle and point A-D, its dashed line on each axes.
+    letters : list of matplotlib.text.Annotation
+        The letters of the first cycle's points.
+    legends : tuple of matplotlib.legend.Legend
+        The legends of the stiffness and the load axes.
+    """
+
+    letter_names = "abcdefgh"
+
+    def __init__(self, ax_stiffness, ax_load, cycle, cycles: int = 3, pair_slots: int | None = None):
+        self.axes = (ax_stiffness, ax_load)
+        self.cycles = cycles
+        slots = cycles + cycle.pairs - 1 if pair_slots is None else max(pair_slots, cycles + cycle.pairs - 1)
+        self.stiffness_lines, self.load_lines = [], []
+        for k, label in zip(range(slots), self.letter_names):
+            self.stiffness_lines.append(ax_stiffness.plot([], [], color=f"C{k}", lw=1.2, label=f"pair {label}")[0])
+            self.load_lines.append(ax_load.plot([], [], color=f"C{k}", lw=1.5, label=f"pair {label}")[0])
+        (self.total,) = ax_stiffness.plot([], [], color="k", lw=2, label="mesh stiffness (loaded pairs)")
+        keys = list(cycle.pair.line_of_action_points)
+        self.marks, self.letters = [], []
+        for k in range(cycles):
+            for key in keys:
+                self.marks.append(tuple(ax.axvline(0.0, color="0.75", lw=0.5, ls="--") for ax in self.axes))
                 if k == 0:  # later cycles repeat the letters (C = next A, D = next B)
-                    ax_load.annotate(key, (at, 1.02), ha="center", fontsize=FONT_SMALL, fontweight="bold")
-    ax_stiffness.set_ylabel(r"stiffness [$10^6$ lb/in]")
-    ax_stiffness.set_ylim(0, np.nanmax(total) * 1.15)
-    ax_stiffness.legend(fontsize=FONT_SMALL, ncol=5, loc="lower center")
-    ax_load.set_ylabel("load share [-]")
-    ax_load.set_ylim(0, 1.12)
-    ax_load.set_xlabel("pinion roll angle [deg]")
-    ax_load.legend(fontsize=FONT_SMALL, ncol=4, loc="lower center")
+                    self.letters.append(ax_load.annotate(key, (0.0, 1.02), ha="center", fontsize=FONT_SMALL, fontweight="bold"))
+        ax_stiffness.set_ylabel(r"stiffness [$10^6$ lb/in]")
+        ax_load.set_ylabel("load share [-]")
+        ax_load.set_xlabel("pinion roll angle [deg]")
+        self._set_data(cycle)  # the legends take their entries' visibility from the lines
+        self.legends = (ax_stiffness.legend(fontsize=FONT_SMALL, ncol=5, loc="lower center"),
+                        ax_load.legend(fontsize=FONT_SMALL, ncol=4, loc="lower center"))
+        self.update(cycle)
+
+    def _set_data(self, cycle) -> np.ndarray:
+        """Give the curves and marks ``cycle``'s data; the mesh stiffness. [10^6 lb/in]"""
+        cycles = self.cycles
+        roll, stiffness, load = mesh_cycles_series(cycle, cycles)
+        deg = np.degrees(roll)
+        order = list(range(stiffness.shape[0] - 1, cycles - 1, -1)) + list(range(cycles))  # the earliest pair first
+        for k, (k_line, w_line) in enumerate(zip(self.stiffness_lines, self.load_lines)):
+            used = k < len(order)
+            for line in (k_line, w_line):
+                line.set_visible(used)
+            if not used:
+                k_line.set_data([], [])
+                w_line.set_data([], [])
+                continue
+            row = order[k]
+            on = stiffness[row] > 0
+            k_line.set_data(deg, np.where(on, stiffness[row], np.nan) / LBF_PER_IN / 1e6)
+            w_line.set_data(deg, np.where(on, load[row] / cycle.transmitted_load, np.nan))
+        total = np.where(load > 0, stiffness, 0.0).sum(axis=0) / LBF_PER_IN / 1e6
+        self.total.set_data(deg, total)
+        pitch_roll = np.degrees(cycle.pair.base_pitch / cycle.pair.pinion.base_radius)
+        rb1 = cycle.pair.pinion.base_radius
+        pts = cycle.pair.line_of_action_points
+        ats = [np.degrees((value - pts["A"]) / rb1) + np.degrees(cycle.roll_angle[0]) + k * pitch_roll
+               for k in range(cycles) for value in pts.values()]
+        for lines, at in zip(self.marks, ats):
+            for line in lines:
+                line.set_xdata([at, at])
+                line.set_visible(bool(at <= deg[-1]))
+        for letter, at in zip(self.letters, ats):
+            letter.xy = (at, 1.02)
+            letter.set_position((at, 1.02))  # the text is at xy itself (no xytext)
+            letter.set_visible(bool(at <= deg[-1]))
+        self._pairs = len(order)
+        return total
+
+    def update(self, cycle) -> None:
+        """Draw ``cycle`` (one mesh cycle, with no more tooth pairs than the drawing has room for)."""
+        if self.cycles + cycle.pairs - 1 > len(self.stiffness_lines):
+            raise ValueError(f"the drawing has curves for {len(self.stiffness_lines)} tooth pairs; this cycle needs "
+                             f"{self.cycles + cycle.pairs - 1} (give pair_slots when drawing)")
+        total = self._set_data(cycle)
+        slots = len(self.stiffness_lines)
+        shown = [k < self._pairs for k in range(slots)]
+        show_legend_entries(self.legends[0], shown + [True])
+        show_legend_entries(self.legends[1], shown)
+        ax_stiffness, ax_load = self.axes
+        for ax in self.axes:  # the x axis is shared: both axes' curves set its limits
+            ax.relim(visible_only=True)
+        ax_stiffness.set_autoscalex_on(True)
+        ax_stiffness.autoscale_view(scaley=False)
+        ax_stiffness.set_ylim(0, np.nanmax(total) * 1.15)
+        ax_load.set_ylim(0, 1.12)
 
 
 def figure_stiffness_and_load_sharing(cycle, cycles: int = 3, caption: str = "") -> Figure:
