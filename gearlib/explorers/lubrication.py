@@ -30,6 +30,7 @@ class LubricationExplorer(Explorer):
     """
 
     name = "lubrication"
+    draws_in_place = True
 
     def __init__(self, pair: GearPair | None = None, transmitted_load: float = 1000.0 * 4.4482216152605, speed_rpm: float = 1000.0, lubricant=None):
         from ..lubrication import DEFAULT_LUBRICANT, FRICTION_MODELS, lubricant_preset
@@ -48,7 +49,8 @@ class LubricationExplorer(Explorer):
         figure = plt.figure(figsize=(9.5, 6.0))
         grid = figure.add_gridspec(2, 1, left=0.1, right=0.9, bottom=0.08, top=0.95, hspace=0.3)
         self.axes = {"friction": figure.add_subplot(grid[0]), "film": figure.add_subplot(grid[1])}
-        self._twin = self.axes["film"].twinx()  # the lambda scale, cleared and drawn again at each redraw
+        self._twin = self.axes["film"].twinx()  # the lambda scale, cleared before the first drawing, then updated
+        self._drawings = None  # (figures.FrictionDrawing, figures.FilmDrawing), made at the first drawing
         self._cycle_cache = {}
         self._finish(figure, lambda e: [two_columns(e, ("speed", "load", "viscosity"), ("pressure_viscosity", "roughness", "model"), [e.readout])])
 
@@ -82,10 +84,14 @@ class LubricationExplorer(Explorer):
 
     def draw(self, result) -> str:
         lub, validity_notes = result
-        self._twin.clear()
-        figures.draw_friction_along_path(self.axes["friction"], lub)
+        if self.draws_in_place and self._drawings is not None:
+            for drawing in self._drawings:
+                drawing.update(lub)
+        else:
+            self._twin.clear()
+            self._drawings = (figures.draw_friction_along_path(self.axes["friction"], lub),
+                              figures.draw_film_along_path(self.axes["film"], lub, twin=self._twin))
         self.axes["friction"].set_ylim(0, max(0.12, float(lub.friction_coefficient.max()) * 1.15))
-        figures.draw_film_along_path(self.axes["film"], lub, twin=self._twin)
         on = lub.in_mesh[0]
         lam = lub.specific_film[0][on]
         regimes = ", ".join(dict.fromkeys(lub.regime[0][on]))

@@ -18,7 +18,8 @@ importable from this package::
     gf.figure_involute()
 """
 
-from .style import FONT_SMALL, LBF, LBF_PER_IN, MICROINCH, ZONE_COLORS, mark_points, PointMarks, legend_rows, show_legend_entries
+from .style import (FONT_SMALL, LBF, LBF_PER_IN, MICROINCH, ZONE_COLORS, mark_points, PointMarks, legend_rows, show_legend_entries,
+                    autoscale_as_drawn)
 from .geometry import (ZONE_KINDS, POINT_ORDER, involute_from_tangency, line_of_action_frame, draw_involute, figure_involute, draw_roll_angle,
                        figure_roll_angle, draw_involutes_in_action, figure_involutes_in_action, draw_tooth_load, figure_tooth_load,
                        draw_meshing_cycle, draw_contact_zones, figure_meshing_cycle, draw_sliding_velocity, figure_sliding_velocity)
@@ -26,7 +27,8 @@ from .stiffness import (COMPONENT_COLORS, draw_segment_model, figure_segment_mod
                         draw_normalized_deformation, figure_normalized_deformation, figure_stiffness_comparison, mesh_cycles_series,
                         draw_stiffness_and_load_sharing, StiffnessDrawing, figure_stiffness_and_load_sharing)
 from .lubrication import (REGIME_COLORS, MODEL_COLORS, along_path, draw_regimes, figure_regimes, draw_friction_along_path,
-                          figure_friction_coefficient, draw_friction_torques, figure_friction_torques, draw_film_along_path)
+                          figure_friction_coefficient, draw_friction_torques, figure_friction_torques, draw_film_along_path,
+                          FrictionDrawing, FilmDrawing)
 from .dynamics import (figure_model_schematic, figure_flow_chart, figure_mode_shapes, draw_dynamic_load, along_path_static, figure_dynamic_load)
 from .study import (draw_branches, figure_dynamic_factor, figure_response_surface, figure_response_contour, LOG_SCALE_RATIO,
                     dynamic_factor_scale, figure_parameter_effect, draw_load_effect, figure_load_effect)
@@ -45,6 +47,7 @@ __all__ = [
     "PointMarks",
     "legend_rows",
     "show_legend_entries",
+    "autoscale_as_drawn",
     "ZONE_KINDS",
     "POINT_ORDER",
     "involute_from_tangency",
@@ -84,6 +87,8 @@ __all__ = [
     "draw_friction_torques",
     "figure_friction_torques",
     "draw_film_along_path",
+    "FrictionDrawing",
+    "FilmDrawing",
     "figure_model_schematic",
     "figure_flow_chart",
     "figure_mode_shapes",

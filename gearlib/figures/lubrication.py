@@ -7,11 +7,12 @@ import numpy as np
 from matplotlib.figure import Figure
 
 from ..geometry import INCH
-from .style import FONT_SMALL, mark_points
+from .style import FONT_SMALL, autoscale_as_drawn, mark_points
 
 __all__ = [
     "REGIME_COLORS", "MODEL_COLORS", "along_path", "draw_regimes", "figure_regimes", "draw_friction_along_path",
-    "figure_friction_coefficient", "draw_friction_torques", "figure_friction_torques", "draw_film_along_path"
+    "figure_friction_coefficient", "draw_friction_torques", "figure_friction_torques", "draw_film_along_path",
+    "FrictionDrawing", "FilmDrawing"
 ]
 
 REGIME_COLORS = {"boundary": "#fbb4ae", "mixed": "#fed9a6", "EHD": "#b3cde3", "hydrodynamic": "#ccebc5"}
@@ -86,15 +87,53 @@ def figure_regimes(pair, transmitted_load: float, speeds_rpm, **lubrication) -> 
     return fig
 
 
-def draw_friction_along_path(ax, lub, label: str | None = None):
-    """Friction coefficient of one pair along its engagement (Figures II.17-II.18)."""
-    s, f = along_path(lub, lub.friction_coefficient)
-    roll = np.degrees(s / lub.cycle.pair.pinion.base_radius)
-    (line,) = ax.plot(roll, f, color=MODEL_COLORS.get(lub.model, "k"), lw=2, label=label or lub.model)
-    mark_points(ax, lub.cycle.pair)
-    ax.set_xlabel("pinion roll angle [deg]")
-    ax.set_ylabel("friction coefficient [-]")
-    return line
+def draw_friction_along_path(ax, lub, label: str | None = None) -> "FrictionDrawing":
+    """Friction coefficient of one pair along its engagement (Figures II.17-II.18).
+
+    Parameters
+    ----------
+    ax : matplotlib.axes.Axes
+        Target axes.
+    lub : gearlib.lubrication.LubricationCycle
+        The lubrication cycle.
+    label : str or None
+        The curve's legend label; default the friction model's name.
+
+    Returns
+    -------
+    FrictionDrawing
+        The curve (``line``) and the points A-D, which :meth:`FrictionDrawing.update` redraws for another cycle.
+    """
+    return FrictionDrawing(ax, lub, label)
+
+
+class FrictionDrawing:
+    """The friction coefficient along the path (:func:`draw_friction_along_path`), updated in place.
+
+    Attributes
+    ----------
+    line : matplotlib.lines.Line2D
+        The friction coefficient, coloured by model (:data:`MODEL_COLORS`).
+    marks : PointMarks
+        The points A-D.
+    """
+
+    def __init__(self, ax, lub, label: str | None = None):
+        self.ax = ax
+        (self.line,) = ax.plot([], [], lw=2)
+        self.marks = mark_points(ax, lub.cycle.pair)
+        ax.set_xlabel("pinion roll angle [deg]")
+        ax.set_ylabel("friction coefficient [-]")
+        self.update(lub, label)
+
+    def update(self, lub, label: str | None = None) -> None:
+        """Draw ``lub``'s friction coefficient; the limits autoscale to the curve and the marks."""
+        s, f = along_path(lub, lub.friction_coefficient)
+        self.line.set_data(np.degrees(s / lub.cycle.pair.pinion.base_radius), f)
+        self.line.set_color(MODEL_COLORS.get(lub.model, "k"))
+        self.line.set_label(label or lub.model)
+        self.marks.update(lub.cycle.pair)
+        autoscale_as_drawn(self.ax, self.marks.lines.values())
 
 
 def figure_friction_coefficient(lubs, number: str) -> Figure:
@@ -111,8 +150,8 @@ def figure_friction_coefficient(lubs, number: str) -> Figure:
     fig, ax = plt.subplots(figsize=(7.5, 4.2), layout="constrained")
     styles = ["-", "--", ":", "-."]
     for k, lub in enumerate(lubs):
-        line = draw_friction_along_path(ax, lub, label=f"{lub.speed_rpm:g} rpm")
-        line.set_linestyle(styles[k % len(styles)])
+        drawing = draw_friction_along_path(ax, lub, label=f"{lub.speed_rpm:g} rpm")
+        drawing.line.set_linestyle(styles[k % len(styles)])
     ax.set_ylim(0, None)
     ax.legend(fontsize=FONT_SMALL, loc="lower center", ncol=len(lubs))   # one row, below the curves
     names = {"buckingham": "Buckingham's model (Eq. II.58)", "benedict-kelley": "Benedict and Kelley's model (Eq. II.59)"}
@@ -160,7 +199,7 @@ def figure_friction_torques(lub, number: str) -> Figure:
     return fig
 
 
-def draw_film_along_path(ax, lub, twin=None):
+def draw_film_along_path(ax, lub, twin=None) -> "FilmDrawing":
     """Minimum film thickness of one pair along its engagement, with a lambda scale.
 
     The right-hand axis reads the same curve as ``lambda = h_min / S''``
@@ -179,30 +218,68 @@ def draw_film_along_path(ax, lub, twin=None):
 
     Returns
     -------
-    matplotlib.axes.Axes
-        The right-hand axes.
+    FilmDrawing
+        The artists and the right-hand axes (``twin``), which
+        :meth:`FilmDrawing.update` redraws for another cycle.
     """
-    from ..lubrication import REGIME_LIMITS
+    return FilmDrawing(ax, lub, twin)
 
-    s, h = along_path(lub, lub.film_thickness)
-    roll = np.degrees(s / lub.cycle.pair.pinion.base_radius)
-    h_uin = h / INCH * 1e6
-    ax.plot(roll, h_uin, color="C4", lw=2, label=r"$h_{min}$ (Dowson-Higginson)")
-    ax.set_ylabel(r"$h_{min}$ [µin]")
-    ax.set_xlabel("pinion roll angle [deg]")
-    top = h_uin.max() * 1.3
-    ax.set_ylim(0, top)
-    roughness_uin = lub.composite_roughness / INCH * 1e6
-    for limit in REGIME_LIMITS:
-        if limit * roughness_uin < top:
-            ax.axhline(limit * roughness_uin, color="0.4", lw=0.8, ls=":")
-            ax.annotate(f"λ = {limit:g}", (roll[0], limit * roughness_uin), xytext=(2, 2), textcoords="offset points", fontsize=FONT_SMALL)
-    twin = ax.twinx() if twin is None else _as_right_twin(twin)
-    twin.set_ylim(0, top / roughness_uin)
-    twin.set_ylabel(r"$\lambda = h_{min}/S''$ [-]")
-    mark_points(ax, lub.cycle.pair)
-    ax.legend(fontsize=FONT_SMALL, loc="lower center")
-    return twin
+
+class FilmDrawing:
+    """The film thickness along the path and its lambda scale (:func:`draw_film_along_path`), updated in place.
+
+    Attributes
+    ----------
+    line : matplotlib.lines.Line2D
+        The minimum film thickness. [µin]
+    limits, limit_labels : list of matplotlib.lines.Line2D, list of matplotlib.text.Annotation
+        The regime limits of lambda (:data:`gearlib.lubrication.REGIME_LIMITS`)
+        and their labels, hidden where above the axes' top.
+    twin : matplotlib.axes.Axes
+        The right-hand axes, the lambda scale.
+    marks : PointMarks
+        The points A-D.
+    legend : matplotlib.legend.Legend
+    """
+
+    def __init__(self, ax, lub, twin=None):
+        from ..lubrication import REGIME_LIMITS
+
+        self.ax = ax
+        (self.line,) = ax.plot([], [], color="C4", lw=2, label=r"$h_{min}$ (Dowson-Higginson)")
+        ax.set_ylabel(r"$h_{min}$ [µin]")
+        ax.set_xlabel("pinion roll angle [deg]")
+        self.limits, self.limit_labels = [], []
+        for limit in REGIME_LIMITS:
+            self.limits.append(ax.axhline(0.0, color="0.4", lw=0.8, ls=":"))
+            self.limit_labels.append(ax.annotate(f"λ = {limit:g}", (0.0, 0.0), xytext=(2, 2), textcoords="offset points", fontsize=FONT_SMALL))
+        self.twin = ax.twinx() if twin is None else _as_right_twin(twin)
+        self.twin.set_ylabel(r"$\lambda = h_{min}/S''$ [-]")
+        self.marks = mark_points(ax, lub.cycle.pair)
+        self.legend = ax.legend(fontsize=FONT_SMALL, loc="lower center")
+        self.update(lub)
+
+    def update(self, lub) -> None:
+        """Draw ``lub``'s film thickness, the regime limits below the top, and the lambda scale."""
+        from ..lubrication import REGIME_LIMITS
+
+        s, h = along_path(lub, lub.film_thickness)
+        roll = np.degrees(s / lub.cycle.pair.pinion.base_radius)
+        h_uin = h / INCH * 1e6
+        self.line.set_data(roll, h_uin)
+        top = h_uin.max() * 1.3
+        roughness_uin = lub.composite_roughness / INCH * 1e6
+        for limit, line, label in zip(REGIME_LIMITS, self.limits, self.limit_labels):
+            at = limit * roughness_uin
+            shown = bool(at < top)
+            line.set_ydata([at, at])
+            label.xy = (roll[0], at)
+            line.set_visible(shown)
+            label.set_visible(shown)
+        self.marks.update(lub.cycle.pair)
+        autoscale_as_drawn(self.ax, self.marks.lines.values(), self.limits)
+        self.ax.set_ylim(0, top)
+        self.twin.set_ylim(0, top / roughness_uin)
 
 
 def _as_right_twin(twin):

@@ -7,7 +7,7 @@ import numpy as np
 from matplotlib.figure import Figure
 
 from ..geometry import INCH
-from .style import FONT_SMALL, LBF_PER_IN, show_legend_entries
+from .style import FONT_SMALL, LBF_PER_IN, autoscale_as_drawn, show_legend_entries
 
 __all__ = [
     "COMPONENT_COLORS", "draw_segment_model", "figure_segment_model", "draw_fillet_foundation",
@@ -378,10 +378,8 @@ class StiffnessDrawing:
         show_legend_entries(self.legends[0], shown + [True])
         show_legend_entries(self.legends[1], shown)
         ax_stiffness, ax_load = self.axes
-        for ax in self.axes:  # the x axis is shared: both axes' curves set its limits
-            ax.relim(visible_only=True)
-        ax_stiffness.set_autoscalex_on(True)
-        ax_stiffness.autoscale_view(scaley=False)
+        ax_load.relim(visible_only=True)  # the x axis is shared: both axes' curves set its limits
+        autoscale_as_drawn(ax_stiffness, [line for lines in self.marks for line in lines])
         ax_stiffness.set_ylim(0, np.nanmax(total) * 1.15)
         ax_load.set_ylim(0, 1.12)
 

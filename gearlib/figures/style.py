@@ -10,7 +10,8 @@ import numpy as np
 
 from ..geometry import INCH
 
-__all__ = ["FONT_SMALL", "LBF", "LBF_PER_IN", "MICROINCH", "ZONE_COLORS", "mark_points", "PointMarks", "legend_rows", "show_legend_entries"]
+__all__ = ["FONT_SMALL", "LBF", "LBF_PER_IN", "MICROINCH", "ZONE_COLORS", "mark_points", "PointMarks", "legend_rows", "show_legend_entries",
+           "autoscale_as_drawn"]
 
 ZONE_COLORS = {"quadruple+": "#e7298a", "triple": "#7570b3", "double": "#d95f02", "single": "#1b9e77"}
 FONT_SMALL = 9
@@ -148,3 +149,38 @@ def _parent_box(legend, box):
             return parent
         pending += [c for c in children if isinstance(c, OffsetBox)]
     raise ValueError("box is not in the legend")
+
+
+def autoscale_as_drawn(ax, vertical_lines=(), horizontal_lines=()) -> None:
+    """Set the limits of ``ax`` (and of the axes sharing them) as autoscaling set them when the drawing was made.
+
+    matplotlib's autoscaling takes every visible curve and span of the
+    axes, but a vertical (horizontal) line added by ``axvline``
+    (``axhline``) within the view does not widen it: the view holds the
+    curves, and the marks only where they lie outside it.  An update that
+    moves artists calls this to find the limits a new drawing of the same
+    data would have.
+
+    Parameters
+    ----------
+    ax : matplotlib.axes.Axes
+        The axes; their autoscaling is turned on (a static player's frames
+        fix the limits).
+    vertical_lines, horizontal_lines : iterable of matplotlib.lines.Line2D
+        The marks drawn by ``axvline`` and ``axhline``.
+    """
+    vertical, horizontal = list(vertical_lines), list(horizontal_lines)
+    marks = [line for line in vertical + horizontal if line.get_visible()]
+    for line in marks:
+        line.set_visible(False)
+    ax.relim(visible_only=True)
+    ax.set_autoscale_on(True)
+    ax.autoscale_view()
+    for line in marks:
+        line.set_visible(True)
+    (x0, x1), (y0, y1) = ax.get_xbound(), ax.get_ybound()
+    wider_x = any(not x0 <= at <= x1 for line in vertical if line.get_visible() for at in line.get_xdata())
+    wider_y = any(not y0 <= at <= y1 for line in horizontal if line.get_visible() for at in line.get_ydata())
+    if wider_x or wider_y:
+        ax.relim(visible_only=True)
+        ax.autoscale_view(scalex=wider_x, scaley=wider_y)
