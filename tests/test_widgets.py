@@ -714,7 +714,7 @@ IN_PLACE_MOVES = {
                   {"teeth_pinion": 16, "pressure_angle": 30.0}, {"spacing_error": -1000.0, "load": 50.0}],
     "lubrication": [{"speed": 30000.0, "model": "buckingham"}, {"roughness": 64.0, "viscosity": 1.0},
                     {"model": "constant", "load": 10000.0}, {"speed": 100.0, "model": "none"}],
-    "dynamics": [{"speed": 9000.0}, {"backlash": 0.0, "mesh_damping": 0.3}, {"speed": 2000.0, "load": 50.0}],
+    "dynamics": [{"speed": 6000.0}, {"speed": 9000.0}, {"backlash": 0.0, "mesh_damping": 0.3}, {"speed": 2000.0, "load": 50.0}],
 }
 
 

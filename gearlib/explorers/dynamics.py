@@ -35,6 +35,8 @@ class DynamicsExplorer(Explorer):
 
     name = "dynamics"
 
+    draws_in_place = True
+    curves = 4  # room for the solution from the static state and three others (more add curves)
     may_be_slow = True  # one steady state: 0.01-0.1 s, seconds at a low damping ratio on a busy machine
 
     def __init__(self, case=None):
@@ -53,6 +55,7 @@ class DynamicsExplorer(Explorer):
         figure = plt.figure(figsize=(9.5, 4.8))
         grid = figure.add_gridspec(1, 1, left=0.1, right=0.98, bottom=0.12, top=0.95)
         self.axes = {"load": figure.add_subplot(grid[0])}
+        self._drawing = None  # the figures.DynamicLoadDrawing, made at the first drawing
         self._finish(figure, lambda e: [two_columns(e, ("speed", "load"), ("mesh_damping", "backlash"), [e.readout])])
 
     @property
@@ -94,7 +97,11 @@ class DynamicsExplorer(Explorer):
         others = [] if solutions is None else list(solutions.others)
         labels = [f"{response.speed_rpm:g} rpm, from the static state (DF {response.dynamic_factor:.2f})"]
         labels += [f"other stable solution, {how} (DF {other.dynamic_factor:.2f})" for other, how in others]
-        figures.draw_dynamic_load(self.axes["load"], [response] + [other for other, _ in others], static, labels=labels)
+        responses = [response] + [other for other, _ in others]
+        if self.draws_in_place and self._drawing is not None:
+            self._drawing.update(responses, static, labels=labels)
+        else:
+            self._drawing = figures.draw_dynamic_load(self.axes["load"], responses, static, labels=labels, curves=self.curves)
         searching = [("other stable solutions", "<i>looking&hellip;</i>")] if solutions is None else []
         rows = [
             ("dynamic factor", f"{response.dynamic_factor:.3f}"),

@@ -29,7 +29,8 @@ from .stiffness import (COMPONENT_COLORS, draw_segment_model, figure_segment_mod
 from .lubrication import (REGIME_COLORS, MODEL_COLORS, along_path, draw_regimes, figure_regimes, draw_friction_along_path,
                           figure_friction_coefficient, draw_friction_torques, figure_friction_torques, draw_film_along_path,
                           FrictionDrawing, FilmDrawing)
-from .dynamics import (figure_model_schematic, figure_flow_chart, figure_mode_shapes, draw_dynamic_load, along_path_static, figure_dynamic_load)
+from .dynamics import (figure_model_schematic, figure_flow_chart, figure_mode_shapes, draw_dynamic_load, DynamicLoadDrawing, along_path_static,
+                       figure_dynamic_load)
 from .study import (draw_branches, figure_dynamic_factor, figure_response_surface, figure_response_contour, LOG_SCALE_RATIO,
                     dynamic_factor_scale, figure_parameter_effect, draw_load_effect, figure_load_effect)
 from .comparison import draw_comparison, figure_comparison, rating_curves
@@ -93,6 +94,7 @@ __all__ = [
     "figure_flow_chart",
     "figure_mode_shapes",
     "draw_dynamic_load",
+    "DynamicLoadDrawing",
     "along_path_static",
     "figure_dynamic_load",
     "draw_branches",

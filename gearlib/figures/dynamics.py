@@ -6,10 +6,10 @@ import matplotlib.pyplot as plt
 import numpy as np
 from matplotlib.figure import Figure
 
-from .style import FONT_SMALL, mark_points
+from .style import FONT_SMALL, autoscale_as_drawn, mark_points, show_legend_entries
 
 __all__ = [
-    "figure_model_schematic", "figure_flow_chart", "figure_mode_shapes", "draw_dynamic_load", "along_path_static",
+    "figure_model_schematic", "figure_flow_chart", "figure_mode_shapes", "draw_dynamic_load", "DynamicLoadDrawing", "along_path_static",
     "figure_dynamic_load"
 ]
 
@@ -103,7 +103,7 @@ def figure_mode_shapes(modal) -> Figure:
     return fig
 
 
-def draw_dynamic_load(ax, responses, static_cycle=None, per_tooth: bool = True, labels=None):
+def draw_dynamic_load(ax, responses, static_cycle=None, per_tooth: bool = True, labels=None, curves: int | None = None) -> "DynamicLoadDrawing":
     """Dynamic load against roll angle at several speeds (Figure III.3).
 
     Parameters
@@ -119,24 +119,94 @@ def draw_dynamic_load(ax, responses, static_cycle=None, per_tooth: bool = True, 
         the total mesh force over one cycle.
     labels : sequence of str or None
         Legend labels, default the speed and dynamic factor of each.
+    curves : int or None
+        Responses the drawing makes curves for (default: as many as
+        ``responses``); a live explorer makes room for the most it expects,
+        so that an update keeps the drawing order and the legend.
+
+    Returns
+    -------
+    DynamicLoadDrawing
+        The artists, which :meth:`DynamicLoadDrawing.update` redraws for other responses.
     """
-    scale = 1 / 4.4482216152605  # N -> lb
-    labels = labels or [f"{r.speed_rpm:g} rpm (DF {r.dynamic_factor:.2f})" for r in responses]
-    for r, label in zip(responses, labels):
-        roll = np.degrees(r.tooth_roll_angle if per_tooth else r.roll_angle)
-        load = (r.tooth_load if per_tooth else r.dynamic_load) * scale
-        separated = r.tooth_separation if per_tooth else r.separation
-        (line,) = ax.plot(roll, load, lw=1.6, label=label)
-        if separated.any():
-            ax.plot(roll[separated], load[separated], "x", color=line.get_color(), ms=5)
-    if static_cycle is not None:
-        s, w = along_path_static(static_cycle) if per_tooth else (static_cycle.position, static_cycle.load.sum(axis=0))
-        ax.plot(np.degrees(s / static_cycle.pair.pinion.base_radius), w * scale, color="k", lw=2, ls="--", label="static load sharing")
-        mark_points(ax, static_cycle.pair)
-    ax.set_xlabel("pinion roll angle [deg]")
-    ax.set_ylabel("tooth load [lb]" if per_tooth else "dynamic mesh load [lb]")
-    ax.set_ylim(bottom=min(0.0, ax.get_ylim()[0]))
-    ax.legend(fontsize=FONT_SMALL, loc="upper right")
+    return DynamicLoadDrawing(ax, responses, static_cycle, per_tooth, labels, curves)
+
+
+class DynamicLoadDrawing:
+    """Figure III.3 drawn on one axes (:func:`draw_dynamic_load`), updated in place.
+
+    Built once with ``curves`` pairs of lines (a response's load, coloured
+    ``C0``, ``C1``, ... in order, and its separation marks), the static load
+    sharing and the points A-D when a static cycle is given, and one legend;
+    :meth:`update` gives them other responses (the curves not needed are
+    hidden, their legend entries too).  An update with more responses than
+    curves adds curves and builds the legend again.
+
+    Attributes
+    ----------
+    lines, separations : list of matplotlib.lines.Line2D
+        Each response's load and its separation marks (x).
+    static : matplotlib.lines.Line2D or None
+        The static load sharing.
+    marks : PointMarks or None
+        The points A-D.
+    legend : matplotlib.legend.Legend
+    """
+
+    def __init__(self, ax, responses, static_cycle=None, per_tooth: bool = True, labels=None, curves: int | None = None):
+        self.ax, self.per_tooth = ax, per_tooth
+        self.lines, self.separations = [], []
+        self._add_curves(max(len(responses), curves or 0))
+        self.static = self.marks = None
+        if static_cycle is not None:
+            (self.static,) = ax.plot([], [], color="k", lw=2, ls="--", label="static load sharing")
+            self.marks = mark_points(ax, static_cycle.pair)
+        ax.set_xlabel("pinion roll angle [deg]")
+        ax.set_ylabel("tooth load [lb]" if per_tooth else "dynamic mesh load [lb]")
+        self.legend = None
+        self.update(responses, static_cycle, labels)
+
+    def _add_curves(self, count: int) -> None:
+        for k in range(len(self.lines), count):
+            self.lines.append(self.ax.plot([], [], color=f"C{k}", lw=1.6, label=f"response {k + 1}")[0])
+            self.separations.append(self.ax.plot([], [], "x", color=f"C{k}", ms=5)[0])
+
+    def _build_legend(self) -> None:
+        handles = self.lines + ([self.static] if self.static is not None else [])
+        self.legend = self.ax.legend(handles, [h.get_label() for h in handles], fontsize=FONT_SMALL, loc="upper right")
+
+    def update(self, responses, static_cycle=None, labels=None) -> None:
+        """Draw ``responses`` (and ``static_cycle``'s load sharing, where the drawing has it); the labels as for
+        :func:`draw_dynamic_load`."""
+        scale = 1 / 4.4482216152605  # N -> lb
+        labels = labels or [f"{r.speed_rpm:g} rpm (DF {r.dynamic_factor:.2f})" for r in responses]
+        grown = len(responses) > len(self.lines)
+        self._add_curves(len(responses))
+        for k, (line, marks) in enumerate(zip(self.lines, self.separations)):
+            used = k < len(responses)
+            line.set_visible(used)
+            marks.set_visible(used)
+            if not used:
+                line.set_data([], [])
+                marks.set_data([], [])
+                continue
+            r = responses[k]
+            roll = np.degrees(r.tooth_roll_angle if self.per_tooth else r.roll_angle)
+            load = (r.tooth_load if self.per_tooth else r.dynamic_load) * scale
+            separated = r.tooth_separation if self.per_tooth else r.separation
+            line.set_data(roll, load)
+            line.set_label(labels[k])
+            marks.set_data(roll[separated], load[separated])
+        if self.static is not None and static_cycle is not None:
+            s, w = along_path_static(static_cycle) if self.per_tooth else (static_cycle.position, static_cycle.load.sum(axis=0))
+            self.static.set_data(np.degrees(s / static_cycle.pair.pinion.base_radius), w * scale)
+            self.marks.update(static_cycle.pair)
+        if self.legend is None or grown:
+            self._build_legend()
+        shown = [k < len(responses) for k in range(len(self.lines))] + ([True] if self.static is not None else [])
+        show_legend_entries(self.legend, shown, labels=[line.get_label() for line in self.lines] + ([None] if self.static is not None else []))
+        autoscale_as_drawn(self.ax, self.marks.lines.values() if self.marks is not None else ())
+        self.ax.set_ylim(bottom=min(0.0, self.ax.get_ylim()[0]))
 
 
 def along_path_static(cycle):
