@@ -630,7 +630,7 @@ def test_save_buttons_write_the_figure_and_its_curves(builder, tmp_path, monkeyp
     assert image.shape[1] == round(explorer.figure.get_figwidth() * 150)  # 150 dpi
     table = pd.read_csv(tmp_path / f"{builder}-1.csv")
     assert list(table.columns) == ["panel", "curve", "x", "y", "x_label", "y_label"]
-    drawn = sum(len(line.get_xdata()) for ax in explorer.axes.values() for line in ax.get_lines())
+    drawn = sum(len(line.get_xdata()) for ax in explorer.axes.values() for line in ax.get_lines() if line.get_visible())
     assert len(table) == drawn > 0 and table[["x", "y"]].notna().all().all()
 
 

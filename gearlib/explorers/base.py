@@ -379,9 +379,9 @@ class Explorer:
         rows = []
         for name, ax in self.axes.items():
             panel = ax.get_title() or name
-            for k, line in enumerate(ax.get_lines()):
+            for k, line in enumerate(line for line in ax.get_lines() if line.get_visible()):  # (not a drawing's unused lines)
                 x, y = (np.asarray(v, dtype=float) for v in line.get_data())
-                if x.size == 0 or not line.get_visible():  # (a drawing's unused or hidden lines)
+                if x.size == 0:
                     continue
                 label = line.get_label()
                 curve = label if label and not label.startswith("_") else f"line {k + 1}"

@@ -90,6 +90,8 @@ class GeometryExplorer(Explorer):
     """
 
     name = "geometry"
+    draws_in_place = True
+    zone_slots = 7  # contact zones the drawings make room for: a contact ratio below 4 (more add shades)
 
     def __init__(self, pair: GearPair | None = None):
         base = pair or GearPair(SpurGear.from_diametral_pitch(36, 8, name="pinion"), SpurGear.from_diametral_pitch(36, 8))
@@ -113,6 +115,7 @@ class GeometryExplorer(Explorer):
             "zones": figure.add_subplot(grid[0, 1]),
             "sliding": figure.add_subplot(grid[1, 1]),
         }
+        self._drawings = None  # the meshing, zones and sliding drawings of gearlib.figures, made at the first drawing
         self._finish(
             figure,
             lambda e: [
@@ -150,9 +153,16 @@ class GeometryExplorer(Explorer):
 
     def draw(self, result) -> str:
         pair, speed_rpm = result
-        figures.draw_meshing_cycle(self.axes["mesh"], pair)
-        figures.draw_contact_zones(self.axes["zones"], pair)
-        figures.draw_sliding_velocity(self.axes["sliding"], pair, speed_rpm)
+        if self.draws_in_place and self._drawings is not None:
+            meshing, zones, sliding = self._drawings
+            meshing.update(pair)
+            zones.update(pair)
+            sliding.update(pair, speed_rpm)
+        else:
+            slots = self.zone_slots
+            self._drawings = (figures.draw_meshing_cycle(self.axes["mesh"], pair, zone_slots=slots, kind_slots=2),
+                              figures.draw_contact_zones(self.axes["zones"], pair, zone_slots=slots),
+                              figures.draw_sliding_velocity(self.axes["sliding"], pair, speed_rpm, zone_slots=slots))
         return geometry_readout(pair)
 
 

@@ -22,7 +22,8 @@ from .style import (FONT_SMALL, LBF, LBF_PER_IN, MICROINCH, ZONE_COLORS, mark_po
                     autoscale_as_drawn)
 from .geometry import (ZONE_KINDS, POINT_ORDER, involute_from_tangency, line_of_action_frame, draw_involute, figure_involute, draw_roll_angle,
                        figure_roll_angle, draw_involutes_in_action, figure_involutes_in_action, draw_tooth_load, figure_tooth_load,
-                       draw_meshing_cycle, draw_contact_zones, figure_meshing_cycle, draw_sliding_velocity, figure_sliding_velocity)
+                       draw_meshing_cycle, MeshingCycleDrawing, draw_contact_zones, ContactZonesDrawing, figure_meshing_cycle,
+                       draw_sliding_velocity, SlidingVelocityDrawing, figure_sliding_velocity)
 from .stiffness import (COMPONENT_COLORS, draw_segment_model, figure_segment_model, draw_fillet_foundation, figure_fillet_foundation,
                         draw_normalized_deformation, figure_normalized_deformation, figure_stiffness_comparison, mesh_cycles_series,
                         draw_stiffness_and_load_sharing, StiffnessDrawing, figure_stiffness_and_load_sharing)
@@ -62,9 +63,12 @@ __all__ = [
     "draw_tooth_load",
     "figure_tooth_load",
     "draw_meshing_cycle",
+    "MeshingCycleDrawing",
     "draw_contact_zones",
+    "ContactZonesDrawing",
     "figure_meshing_cycle",
     "draw_sliding_velocity",
+    "SlidingVelocityDrawing",
     "figure_sliding_velocity",
     "COMPONENT_COLORS",
     "draw_segment_model",

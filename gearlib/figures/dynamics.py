@@ -197,6 +197,7 @@ class DynamicLoadDrawing:
             line.set_data(roll, load)
             line.set_label(labels[k])
             marks.set_data(roll[separated], load[separated])
+            marks.set_visible(bool(separated.any()))
         if self.static is not None and static_cycle is not None:
             s, w = along_path_static(static_cycle) if self.per_tooth else (static_cycle.position, static_cycle.load.sum(axis=0))
             self.static.set_data(np.degrees(s / static_cycle.pair.pinion.base_radius), w * scale)

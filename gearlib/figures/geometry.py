@@ -9,13 +9,14 @@ import numpy as np
 from matplotlib.figure import Figure
 
 from ..geometry import INCH, GearPair, SpurGear
-from .style import FONT_SMALL, ZONE_COLORS
+from .style import FONT_SMALL, ZONE_COLORS, autoscale_as_drawn, show_legend_entries
 
 __all__ = [
     "ZONE_KINDS", "POINT_ORDER", "involute_from_tangency", "line_of_action_frame", "draw_involute",
     "figure_involute", "draw_roll_angle", "figure_roll_angle", "draw_involutes_in_action",
     "figure_involutes_in_action", "draw_tooth_load", "figure_tooth_load", "draw_meshing_cycle",
-    "draw_contact_zones", "figure_meshing_cycle", "draw_sliding_velocity", "figure_sliding_velocity"
+    "MeshingCycleDrawing", "draw_contact_zones", "ContactZonesDrawing", "figure_meshing_cycle", "draw_sliding_velocity",
+    "SlidingVelocityDrawing", "figure_sliding_velocity"
 ]
 
 ZONE_KINDS = {1: "single", 2: "double", 3: "triple"}  # 4 or more pairs (a contact ratio of 3 or more, drawn by the geometry only): "quadruple+"
@@ -369,7 +370,8 @@ def _zones(pair: GearPair):
     return [(start, end, ZONE_KINDS.get(count, "quadruple+")) for start, end, count in pair.contact_zones]
 
 
-def draw_meshing_cycle(ax, pair: GearPair, pinion_rotation: float = 0.0, legend_loc: str = "upper right", legend_columns: int = 1):
+def draw_meshing_cycle(ax, pair: GearPair, pinion_rotation: float = 0.0, legend_loc: str = "upper right", legend_columns: int = 1,
+                       zone_slots: int = 0, kind_slots: int = 0) -> "MeshingCycleDrawing":
     """Draw Figure II.13: the gears in mesh, the line of action with A B P C D,
     and its single and double contact zones.
 
@@ -386,54 +388,154 @@ def draw_meshing_cycle(ax, pair: GearPair, pinion_rotation: float = 0.0, legend_
         Where the legend goes (matplotlib's ``loc``).
     legend_columns : int
         Its number of columns.
+    zone_slots, kind_slots : int
+        Contact zones, and kinds of zone in the legend, the drawing makes
+        room for (at least those of ``pair``); a live explorer makes room
+        for the most it expects, so that an update keeps the legend.
+
+    Returns
+    -------
+    MeshingCycleDrawing
+        The artists, which :meth:`MeshingCycleDrawing.update` redraws for another pair.
     """
-    s = 1 / INCH
-    p, g = pair.pinion, pair.gear
-    a = pair.operating_center_distance
-    t1, d = line_of_action_frame(pair)
-    pitch_point = t1 + pair.pitch_point * d
-    gear_rotation = -pinion_rotation * p.teeth / g.teeth
-    half = 0.75 * pair.path_of_contact + 2.5 * pair.module
-
-    def visible(gear_: SpurGear, offset: float):
-        # teeth within the view: tooth k sits at offset + 2 pi k / z from the centre line
-        pitch_angle = 2 * np.pi / gear_.teeth
-        n = int(np.ceil(1.5 * half / gear_.pitch_radius / pitch_angle)) + 1
-        if 2 * n + 1 >= gear_.teeth:
-            return None
-        k0 = int(round(-offset / pitch_angle))
-        return np.arange(k0 - n, k0 + n + 1)
-
-    x1, y1 = p.outline(np.pi / 2 + pinion_rotation, points=25, teeth=visible(p, pinion_rotation))
-    x2, y2 = g.outline(-np.pi / 2 + np.pi / g.teeth + gear_rotation, points=25, teeth=visible(g, gear_rotation))
-    _fill_outline(ax, x1 * s, y1 * s, "#dbe9f6", "C0", "pinion (gear 1, driving)")
-    _fill_outline(ax, x2 * s, (y2 + a) * s, "#fde5cf", "C1", "gear (gear 2, driven)")
-    for center, gear_ in (((0.0, 0.0), p), ((0.0, a), g)):
-        _circle(ax, np.array(center) * s, gear_.base_radius * s, color="0.4", lw=0.7, ls=":")
-        _circle(ax, np.array(center) * s, gear_.tip_radius * s, color="0.4", lw=0.5, ls="--")
-    pts = pair.line_of_action_points
-    line = np.array([t1, t1 + pair.line_of_action_length * d])
-    ax.plot(*(line.T * s), color="0.3", lw=0.8, label="line of action $T_1T_2$")
-    for start, end, kind in _zones(pair):
-        seg = np.array([t1 + start * d, t1 + end * d])
-        ax.plot(*(seg.T * s), color=ZONE_COLORS[kind], lw=4, solid_capstyle="butt", label=f"{kind} contact")
-    normal = np.array([d[1], -d[0]])
-    for key in POINT_ORDER:
-        point = t1 + pts[key] * d
-        ax.plot(*(point * s), "o", color="k", ms=3)
-        offset = 14 if key in "ACP" else -14
-        ax.annotate(key, point * s, xytext=offset * normal, textcoords="offset points", ha="center", va="center", fontsize=11, fontweight="bold")
-    ax.set_xlim((pitch_point[0] - half) * s, (pitch_point[0] + half) * s)
-    ax.set_ylim((pitch_point[1] - 0.8 * half) * s, (pitch_point[1] + 0.8 * half) * s)
-    ax.set_aspect("equal")
-    ax.set_xlabel("x [in]")
-    ax.set_ylabel("y [in]")
-    handles, labels = ax.get_legend_handles_labels()
-    unique = dict(zip(labels, handles))
-    ax.legend(unique.values(), unique.keys(), loc=legend_loc, ncol=legend_columns, fontsize=FONT_SMALL, framealpha=0.9)
+    return MeshingCycleDrawing(ax, pair, pinion_rotation, legend_loc, legend_columns, zone_slots, kind_slots)
 
 
-def draw_contact_zones(ax, pair: GearPair):
+def _visible_teeth(gear: SpurGear, offset: float, half: float):
+    """Indices of the teeth within a view of half width ``half`` [m] (tooth ``k`` at ``offset + 2 pi k / z``
+    from the centre line), or None (all teeth) when they would be most of the gear."""
+    pitch_angle = 2 * np.pi / gear.teeth
+    n = int(np.ceil(1.5 * half / gear.pitch_radius / pitch_angle)) + 1
+    if 2 * n + 1 >= gear.teeth:
+        return None
+    k0 = int(round(-offset / pitch_angle))
+    return np.arange(k0 - n, k0 + n + 1)
+
+
+def _circle_points(center, radius):
+    t = np.linspace(0, 2 * np.pi, 361)
+    return center[0] + radius * np.cos(t), center[1] + radius * np.sin(t)
+
+
+class MeshingCycleDrawing:
+    """Figure II.13 drawn on one axes (:func:`draw_meshing_cycle`), updated in place.
+
+    Built once: the two gears' outlines (filled polygons), their base and
+    tip circles, the line of action, one thick segment per contact zone
+    (``zone_slots`` of them, those a pair does not have hidden), the
+    points A-D with their letters, and a legend whose zone entries
+    (``kind_slots``) take the kinds of the pair drawn; :meth:`update`
+    gives them another pair and sets the limits.
+
+    Attributes
+    ----------
+    outlines : tuple of matplotlib.patches.Polygon
+        The pinion's and the gear's teeth in view.
+    circles : list of matplotlib.lines.Line2D
+        Base and tip circle of the pinion, then of the gear.
+    line_of_action : matplotlib.lines.Line2D
+    zones : list of matplotlib.lines.Line2D
+        The contact zones along the line of action, from A.
+    points, letters : dict
+        The points A-D (markers) and their letters, by letter.
+    legend : matplotlib.legend.Legend
+    """
+
+    def __init__(self, ax, pair: GearPair, pinion_rotation: float = 0.0, legend_loc: str = "upper right", legend_columns: int = 1,
+                 zone_slots: int = 0, kind_slots: int = 0):
+        self.ax = ax
+        self.legend_loc, self.legend_columns = legend_loc, legend_columns
+        empty = np.zeros((0, 2))
+        self.outlines = (_fill_outline(ax, empty[:, 0], empty[:, 1], "#dbe9f6", "C0", "pinion (gear 1, driving)"),
+                         _fill_outline(ax, empty[:, 0], empty[:, 1], "#fde5cf", "C1", "gear (gear 2, driven)"))
+        self.circles = []
+        for _ in range(2):
+            self.circles.append(ax.plot([], [], color="0.4", lw=0.7, ls=":")[0])
+            self.circles.append(ax.plot([], [], color="0.4", lw=0.5, ls="--")[0])
+        (self.line_of_action,) = ax.plot([], [], color="0.3", lw=0.8, label="line of action $T_1T_2$")
+        self.zones = []
+        self._add_zones(max(zone_slots, len(pair.contact_zones)))
+        self.points, self.letters = {}, {}
+        for key in POINT_ORDER:
+            # above the zones, whose number may grow after the drawing was made
+            (self.points[key],) = ax.plot([], [], "o", color="k", ms=3, zorder=2.5)
+        self._kind_slots = max(kind_slots, len(dict.fromkeys(kind for _, _, kind in _zones(pair))))
+        self.legend = None
+        self.update(pair, pinion_rotation)
+        ax.set_aspect("equal")
+        ax.set_xlabel("x [in]")
+        ax.set_ylabel("y [in]")
+
+    def _add_zones(self, count: int) -> None:
+        for _ in range(len(self.zones), count):
+            self.zones.append(self.ax.plot([], [], lw=4, solid_capstyle="butt")[0])
+
+    def _build_legend(self, kinds: list) -> None:
+        """The legend: the gears, the line of action and ``_kind_slots`` zone entries (the first of each kind's zones)."""
+        handles = [*self.outlines, self.line_of_action]
+        first = {}
+        for line, kind in zip(self.zones, kinds):
+            first.setdefault(kind, line)
+        handles += list(first.values())
+        spare = [line for line in self.zones if line not in handles]
+        handles += spare[:self._kind_slots - len(first)]
+        labels = [h.get_label() for h in handles]
+        self.legend = self.ax.legend(handles, labels, loc=self.legend_loc, ncol=self.legend_columns, fontsize=FONT_SMALL, framealpha=0.9)
+
+    def update(self, pair: GearPair, pinion_rotation: float = 0.0) -> None:
+        """Draw ``pair`` with the pinion turned by ``pinion_rotation`` [rad] (see :func:`draw_meshing_cycle`)."""
+        s = 1 / INCH
+        p, g = pair.pinion, pair.gear
+        a = pair.operating_center_distance
+        t1, d = line_of_action_frame(pair)
+        pitch_point = t1 + pair.pitch_point * d
+        gear_rotation = -pinion_rotation * p.teeth / g.teeth
+        half = 0.75 * pair.path_of_contact + 2.5 * pair.module
+        x1, y1 = p.outline(np.pi / 2 + pinion_rotation, points=25, teeth=_visible_teeth(p, pinion_rotation, half))
+        x2, y2 = g.outline(-np.pi / 2 + np.pi / g.teeth + gear_rotation, points=25, teeth=_visible_teeth(g, gear_rotation, half))
+        self.outlines[0].set_xy(np.column_stack([x1 * s, y1 * s]))
+        self.outlines[1].set_xy(np.column_stack([x2 * s, (y2 + a) * s]))
+        for k, (center, gear_) in enumerate((((0.0, 0.0), p), ((0.0, a), g))):
+            self.circles[2 * k].set_data(*_circle_points(np.array(center) * s, gear_.base_radius * s))
+            self.circles[2 * k + 1].set_data(*_circle_points(np.array(center) * s, gear_.tip_radius * s))
+        line = np.array([t1, t1 + pair.line_of_action_length * d])
+        self.line_of_action.set_data(*(line.T * s))
+        zones = _zones(pair)
+        self._add_zones(len(zones))
+        for k, zone in enumerate(self.zones):
+            zone.set_visible(k < len(zones))
+            if k >= len(zones):
+                zone.set_data([], [])
+                continue
+            start, end, kind = zones[k]
+            seg = np.array([t1 + start * d, t1 + end * d])
+            zone.set_data(*(seg.T * s))
+            zone.set_color(ZONE_COLORS[kind])
+            zone.set_label(f"{kind} contact")
+        kinds = list(dict.fromkeys(kind for _, _, kind in zones))
+        if self.legend is None or len(kinds) > self._kind_slots:
+            self._kind_slots = max(self._kind_slots, len(kinds))
+            self._build_legend([kind for _, _, kind in zones])
+        fixed = [True] * 3 + [k < len(kinds) for k in range(self._kind_slots)]
+        labels = [None] * 3 + [f"{kind} contact" for kind in kinds] + [None] * (self._kind_slots - len(kinds))
+        colors = [None] * 3 + [ZONE_COLORS[kind] for kind in kinds] + [None] * (self._kind_slots - len(kinds))
+        show_legend_entries(self.legend, fixed, labels, colors)
+        normal = np.array([d[1], -d[0]])
+        pts = pair.line_of_action_points
+        for key in POINT_ORDER:
+            point = t1 + pts[key] * d
+            self.points[key].set_data(*([v] for v in point * s))
+            offset = 14 if key in "ACP" else -14
+            if key not in self.letters:  # (made here: its place, in offset points, takes the first pair's normal)
+                self.letters[key] = self.ax.annotate(key, point * s, xytext=offset * normal, textcoords="offset points", ha="center",
+                                                     va="center", fontsize=11, fontweight="bold")
+            self.letters[key].xy = point * s
+            self.letters[key].set_position(offset * normal)
+        self.ax.set_xlim((pitch_point[0] - half) * s, (pitch_point[0] + half) * s)
+        self.ax.set_ylim((pitch_point[1] - 0.8 * half) * s, (pitch_point[1] + 0.8 * half) * s)
+
+
+def draw_contact_zones(ax, pair: GearPair, zone_slots: int = 0) -> "ContactZonesDrawing":
     """Number of tooth pairs in contact against the pinion roll angle.
 
     One tooth pair engages from A to D; the neighbouring pairs are one
@@ -447,28 +549,85 @@ def draw_contact_zones(ax, pair: GearPair):
         Target axes.
     pair : GearPair
         The gear pair.
+    zone_slots : int
+        Contact zones the drawing makes shades for (at least those of ``pair``).
+
+    Returns
+    -------
+    ContactZonesDrawing
+        The artists, which :meth:`ContactZonesDrawing.update` redraws for another pair.
     """
+    return ContactZonesDrawing(ax, pair, zone_slots)
+
+
+def _zone_spans(ax, spans: list, count: int, alpha: float) -> None:
+    """Grow ``spans`` (shades of the contact zones on a roll-angle axis) to ``count``."""
+    for _ in range(len(spans), count):
+        spans.append(ax.axvspan(0.0, 1.0, alpha=alpha, lw=0))
+
+
+def _set_zone_spans(spans: list, pair: GearPair) -> None:
+    """Shade ``pair``'s contact zones with ``spans`` (pinion roll angle [deg]), hiding those left over."""
+    zones = _zones(pair)
     rb1 = pair.pinion.base_radius
-    positions = pair.contact_positions(601)
-    pb = pair.base_pitch
-    a, d = pair.start_of_contact, pair.end_of_contact
-    count = np.zeros_like(positions)
-    for k in range(-3, 4):
-        shifted = positions + k * pb
-        count += (shifted >= a - 1e-12) & (shifted <= d + 1e-12)
-    roll = np.degrees(positions / rb1)
-    ax.step(roll, count, where="mid", color="k", lw=1.5, label="tooth pairs in contact")
-    pts = pair.line_of_action_points
-    for start, end, kind in _zones(pair):
-        ax.axvspan(np.degrees(start / rb1), np.degrees(end / rb1), color=ZONE_COLORS[kind], alpha=0.25, lw=0)
-    for key in POINT_ORDER:
-        ax.axvline(np.degrees(pts[key] / rb1), color="0.4", lw=0.6, ls="--")
-        ax.annotate(key, (np.degrees(pts[key] / rb1), count.max() + 0.35), ha="center", fontsize=10, fontweight="bold")
-    ax.set_ylim(0, count.max() + 0.8)
-    ax.set_yticks(range(int(count.max()) + 1))
-    ax.set_xlabel("pinion roll angle [deg]")
-    ax.set_ylabel("pairs in contact")
-    ax.set_title(f"contact ratio {pair.contact_ratio:.3f}", fontsize=10)
+    for k, span in enumerate(spans):
+        span.set_visible(k < len(zones))
+        if k < len(zones):
+            start, end, kind = zones[k]
+            span.set_x(np.degrees(start / rb1))
+            span.set_width(np.degrees(end / rb1) - np.degrees(start / rb1))
+            span.set_color(ZONE_COLORS[kind])
+
+
+class ContactZonesDrawing:
+    """The tooth pairs in contact against roll angle (:func:`draw_contact_zones`), updated in place.
+
+    Attributes
+    ----------
+    count : matplotlib.lines.Line2D
+        The number of pairs in contact (a step line).
+    spans : list of matplotlib.patches.Rectangle
+        The shaded contact zones, from A (those a pair does not have hidden).
+    point_lines, letters : dict
+        The points A-D (dashed lines) and their letters, by letter.
+    """
+
+    def __init__(self, ax, pair: GearPair, zone_slots: int = 0):
+        self.ax = ax
+        (self.count,) = ax.step([], [], where="mid", color="k", lw=1.5, label="tooth pairs in contact")
+        self.spans = []
+        _zone_spans(ax, self.spans, max(zone_slots, len(pair.contact_zones)), 0.25)
+        self.point_lines, self.letters = {}, {}
+        for key in POINT_ORDER:
+            self.point_lines[key] = ax.axvline(0.0, color="0.4", lw=0.6, ls="--")
+            self.letters[key] = ax.annotate(key, (0.0, 0.0), ha="center", fontsize=10, fontweight="bold")
+        ax.set_xlabel("pinion roll angle [deg]")
+        ax.set_ylabel("pairs in contact")
+        self.update(pair)
+
+    def update(self, pair: GearPair) -> None:
+        """Draw ``pair``'s count of pairs in contact and its zones."""
+        rb1 = pair.pinion.base_radius
+        positions = pair.contact_positions(601)
+        pb = pair.base_pitch
+        a, d = pair.start_of_contact, pair.end_of_contact
+        count = np.zeros_like(positions)
+        for k in range(-3, 4):
+            shifted = positions + k * pb
+            count += (shifted >= a - 1e-12) & (shifted <= d + 1e-12)
+        self.count.set_data(np.degrees(positions / rb1), count)
+        _zone_spans(self.ax, self.spans, len(pair.contact_zones), 0.25)
+        _set_zone_spans(self.spans, pair)
+        pts = pair.line_of_action_points
+        for key in POINT_ORDER:
+            at = np.degrees(pts[key] / rb1)
+            self.point_lines[key].set_xdata([at, at])
+            self.letters[key].xy = (at, count.max() + 0.35)
+            self.letters[key].set_position((at, count.max() + 0.35))  # the text is at xy itself (no xytext)
+        autoscale_as_drawn(self.ax, self.point_lines.values(), spans=self.spans)
+        self.ax.set_ylim(0, count.max() + 0.8)
+        self.ax.set_yticks(range(int(count.max()) + 1))
+        self.ax.set_title(f"contact ratio {pair.contact_ratio:.3f}", fontsize=10)
 
 
 def figure_meshing_cycle(pair: GearPair, pinion_rotation: float = 0.0) -> Figure:
@@ -485,7 +644,8 @@ def figure_meshing_cycle(pair: GearPair, pinion_rotation: float = 0.0) -> Figure
 # ---------------------------------------------------------------------------
 
 
-def draw_sliding_velocity(ax, pair: GearPair, pinion_speed_rpm: float = 1000.0, legend_loc: str | None = "upper left"):
+def draw_sliding_velocity(ax, pair: GearPair, pinion_speed_rpm: float = 1000.0, legend_loc: str | None = "upper left",
+                          zone_slots: int = 0) -> "SlidingVelocityDrawing":
     """Sliding and rolling velocity along the path of contact (Eq. II.11).
 
     Parameters
@@ -499,25 +659,61 @@ def draw_sliding_velocity(ax, pair: GearPair, pinion_speed_rpm: float = 1000.0, 
     legend_loc : str or None
         Where the legend goes (matplotlib's ``loc``); None draws none (the
         figure function puts it outside the axes).
+    zone_slots : int
+        Contact zones the drawing makes shades for (at least those of ``pair``).
+
+    Returns
+    -------
+    SlidingVelocityDrawing
+        The artists, which :meth:`SlidingVelocityDrawing.update` redraws for another pair or speed.
     """
-    positions = pair.contact_positions(201)
-    roll = np.degrees(positions / pair.pinion.base_radius)
-    vs = pair.sliding_velocity(positions, pinion_speed_rpm) / INCH
-    vr = pair.rolling_velocity(positions, pinion_speed_rpm) / INCH
-    ax.plot(roll, vs, color="C3", lw=2, label="sliding velocity $V_s$")
-    ax.plot(roll, vr, color="C0", lw=1.2, ls="--", label="rolling velocity")
-    ax.axhline(0, color="0.3", lw=0.6)
-    pts = pair.line_of_action_points
-    rb1 = pair.pinion.base_radius
-    for start, end, kind in _zones(pair):
-        ax.axvspan(np.degrees(start / rb1), np.degrees(end / rb1), color=ZONE_COLORS[kind], alpha=0.15, lw=0)
-    ax.axvline(np.degrees(pts["P"] / rb1), color="0.4", lw=0.8, ls="--")
-    ax.annotate("P", (np.degrees(pts["P"] / rb1), 0), xytext=(4, 6), textcoords="offset points", fontweight="bold")
-    ax.set_xlabel("pinion roll angle [deg]")
-    ax.set_ylabel("velocity [in/s]")
-    ax.set_title(f"at {pinion_speed_rpm:g} rpm (pinion)", fontsize=10)
-    if legend_loc is not None:
-        ax.legend(fontsize=FONT_SMALL, loc=legend_loc)
+    return SlidingVelocityDrawing(ax, pair, pinion_speed_rpm, legend_loc, zone_slots)
+
+
+class SlidingVelocityDrawing:
+    """The sliding and rolling velocity along the path (:func:`draw_sliding_velocity`), updated in place.
+
+    Attributes
+    ----------
+    sliding, rolling : matplotlib.lines.Line2D
+        The velocities. [in/s]
+    zero : matplotlib.lines.Line2D
+        The zero line.
+    spans : list of matplotlib.patches.Rectangle
+        The shaded contact zones, from A (those a pair does not have hidden).
+    pitch_line, pitch_letter : matplotlib.lines.Line2D, matplotlib.text.Annotation
+        The pitch point P.
+    """
+
+    def __init__(self, ax, pair: GearPair, pinion_speed_rpm: float = 1000.0, legend_loc: str | None = "upper left", zone_slots: int = 0):
+        self.ax = ax
+        (self.sliding,) = ax.plot([], [], color="C3", lw=2, label="sliding velocity $V_s$")
+        (self.rolling,) = ax.plot([], [], color="C0", lw=1.2, ls="--", label="rolling velocity")
+        self.zero = ax.axhline(0, color="0.3", lw=0.6)
+        self.spans = []
+        _zone_spans(ax, self.spans, max(zone_slots, len(pair.contact_zones)), 0.15)
+        self.pitch_line = ax.axvline(0.0, color="0.4", lw=0.8, ls="--")
+        self.pitch_letter = ax.annotate("P", (0.0, 0), xytext=(4, 6), textcoords="offset points", fontweight="bold")
+        ax.set_xlabel("pinion roll angle [deg]")
+        ax.set_ylabel("velocity [in/s]")
+        if legend_loc is not None:
+            ax.legend(fontsize=FONT_SMALL, loc=legend_loc)
+        self.update(pair, pinion_speed_rpm)
+
+    def update(self, pair: GearPair, pinion_speed_rpm: float = 1000.0) -> None:
+        """Draw ``pair``'s velocities at ``pinion_speed_rpm`` [rpm]."""
+        positions = pair.contact_positions(201)
+        rb1 = pair.pinion.base_radius
+        roll = np.degrees(positions / rb1)
+        self.sliding.set_data(roll, pair.sliding_velocity(positions, pinion_speed_rpm) / INCH)
+        self.rolling.set_data(roll, pair.rolling_velocity(positions, pinion_speed_rpm) / INCH)
+        _zone_spans(self.ax, self.spans, len(pair.contact_zones), 0.15)
+        _set_zone_spans(self.spans, pair)
+        at = np.degrees(pair.line_of_action_points["P"] / rb1)
+        self.pitch_line.set_xdata([at, at])
+        self.pitch_letter.xy = (at, 0)
+        autoscale_as_drawn(self.ax, [self.pitch_line], [self.zero], spans=self.spans, spans_after_curves=True)
+        self.ax.set_title(f"at {pinion_speed_rpm:g} rpm (pinion)", fontsize=10)
 
 
 def figure_sliding_velocity(pair: GearPair, pinion_speed_rpm: float = 1000.0) -> Figure:

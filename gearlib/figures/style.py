@@ -151,15 +151,19 @@ def _parent_box(legend, box):
     raise ValueError("box is not in the legend")
 
 
-def autoscale_as_drawn(ax, vertical_lines=(), horizontal_lines=()) -> None:
+def autoscale_as_drawn(ax, vertical_lines=(), horizontal_lines=(), spans=(), spans_after_curves: bool = False) -> None:
     """Set the limits of ``ax`` (and of the axes sharing them) as autoscaling set them when the drawing was made.
 
     matplotlib's autoscaling takes every visible curve and span of the
     axes, but a vertical (horizontal) line added by ``axvline``
     (``axhline``) within the view does not widen it: the view holds the
-    curves, and the marks only where they lie outside it.  An update that
-    moves artists calls this to find the limits a new drawing of the same
-    data would have.
+    curves, and the marks only where they lie outside it.  The extent of a
+    span (``axvspan``) passes through the view's transform, so to the last
+    bit it depends on the view it was measured with: that of a new axes
+    (0 to 1), or, where the drawing asked for the view before adding the
+    spans (``spans_after_curves``: an ``axhline`` does), that of the curves.
+    An update that moves artists calls this to find the limits a new
+    drawing of the same data has.
 
     Parameters
     ----------
@@ -168,16 +172,30 @@ def autoscale_as_drawn(ax, vertical_lines=(), horizontal_lines=()) -> None:
         fix the limits).
     vertical_lines, horizontal_lines : iterable of matplotlib.lines.Line2D
         The marks drawn by ``axvline`` and ``axhline``.
+    spans : iterable of matplotlib.patches.Patch
+        The spans drawn by ``axvspan`` (or ``axhspan``).
+    spans_after_curves : bool
+        Whether the spans were added once the view held the curves.
     """
-    vertical, horizontal = list(vertical_lines), list(horizontal_lines)
-    marks = [line for line in vertical + horizontal if line.get_visible()]
-    for line in marks:
-        line.set_visible(False)
-    ax.relim(visible_only=True)
+    vertical, horizontal, spans = list(vertical_lines), list(horizontal_lines), list(spans)
+    marks = [artist for artist in vertical + horizontal + spans if artist.get_visible()]
+    for artist in marks:
+        artist.set_visible(False)
     ax.set_autoscale_on(True)
-    ax.autoscale_view()
-    for line in marks:
-        line.set_visible(True)
+    if spans_after_curves:
+        ax.relim(visible_only=True)
+        ax.autoscale_view()
+    else:
+        ax.set_xlim(0.0, 1.0)  # a new axes' view
+        ax.set_ylim(0.0, 1.0)
+        ax.set_autoscale_on(True)
+    for artist in marks:
+        if artist in spans:
+            artist.set_visible(True)
+    ax.relim(visible_only=True)
+    ax.autoscale_view(scaley=not spans_after_curves)
+    for artist in marks:
+        artist.set_visible(True)
     (x0, x1), (y0, y1) = ax.get_xbound(), ax.get_ybound()
     wider_x = any(not x0 <= at <= x1 for line in vertical if line.get_visible() for at in line.get_xdata())
     wider_y = any(not y0 <= at <= y1 for line in horizontal if line.get_visible() for at in line.get_ydata())
