@@ -381,7 +381,7 @@ class Explorer:
         rows = []
         for name, ax in self.axes.items():
             panel = ax.get_title() or name
-            for k, line in enumerate(ax.get_lines()):
+            for k, line in enumerate(line for line in ax.get_lines() if line.get_visible()):  # (not a drawing's unused lines)
                 x, y = (np.asarray(v, dtype=float) for v in line.get_data())
                 if x.size == 0 or not line.get_visible():  # (a curve an explorer that draws in place keeps hidden)
                     continue

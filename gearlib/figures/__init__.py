@@ -18,17 +18,21 @@ importable from this package::
     gf.figure_involute()
 """
 
-from .style import FONT_SMALL, LBF, LBF_PER_IN, MICROINCH, ZONE_COLORS, mark_points
+from .style import (FONT_SMALL, LBF, LBF_PER_IN, MICROINCH, ZONE_COLORS, mark_points, PointMarks, legend_rows, show_legend_entries,
+                    autoscale_as_drawn)
 from .in_place import HIDDEN_LABEL, set_curve, joined, refit_limits, LegendInPlace
 from .geometry import (ZONE_KINDS, POINT_ORDER, involute_from_tangency, line_of_action_frame, draw_involute, figure_involute, draw_roll_angle,
                        figure_roll_angle, draw_involutes_in_action, figure_involutes_in_action, draw_tooth_load, figure_tooth_load,
-                       draw_meshing_cycle, draw_contact_zones, figure_meshing_cycle, draw_sliding_velocity, figure_sliding_velocity)
+                       draw_meshing_cycle, MeshingCycleDrawing, draw_contact_zones, ContactZonesDrawing, figure_meshing_cycle,
+                       draw_sliding_velocity, SlidingVelocityDrawing, figure_sliding_velocity)
 from .stiffness import (COMPONENT_COLORS, draw_segment_model, figure_segment_model, draw_fillet_foundation, figure_fillet_foundation,
                         draw_normalized_deformation, figure_normalized_deformation, figure_stiffness_comparison, mesh_cycles_series,
-                        draw_stiffness_and_load_sharing, figure_stiffness_and_load_sharing)
+                        draw_stiffness_and_load_sharing, StiffnessDrawing, figure_stiffness_and_load_sharing)
 from .lubrication import (REGIME_COLORS, MODEL_COLORS, along_path, draw_regimes, figure_regimes, draw_friction_along_path,
-                          figure_friction_coefficient, draw_friction_torques, figure_friction_torques, draw_film_along_path)
-from .dynamics import (figure_model_schematic, figure_flow_chart, figure_mode_shapes, draw_dynamic_load, along_path_static, figure_dynamic_load)
+                          figure_friction_coefficient, draw_friction_torques, figure_friction_torques, draw_film_along_path,
+                          FrictionDrawing, FilmDrawing)
+from .dynamics import (figure_model_schematic, figure_flow_chart, figure_mode_shapes, draw_dynamic_load, DynamicLoadDrawing, along_path_static,
+                       figure_dynamic_load)
 from .study import (BranchesDrawing, draw_branches, figure_dynamic_factor, figure_response_surface, figure_response_contour, LOG_SCALE_RATIO,
                     dynamic_factor_scale, figure_parameter_effect, draw_load_effect, figure_load_effect)
 from .comparison import RATING_STYLES, ComparisonDrawing, draw_comparison, figure_comparison, rating_curves
@@ -44,6 +48,10 @@ __all__ = [
     "MICROINCH",
     "ZONE_COLORS",
     "mark_points",
+    "PointMarks",
+    "legend_rows",
+    "show_legend_entries",
+    "autoscale_as_drawn",
     "HIDDEN_LABEL",
     "set_curve",
     "joined",
@@ -62,9 +70,12 @@ __all__ = [
     "draw_tooth_load",
     "figure_tooth_load",
     "draw_meshing_cycle",
+    "MeshingCycleDrawing",
     "draw_contact_zones",
+    "ContactZonesDrawing",
     "figure_meshing_cycle",
     "draw_sliding_velocity",
+    "SlidingVelocityDrawing",
     "figure_sliding_velocity",
     "COMPONENT_COLORS",
     "draw_segment_model",
@@ -76,6 +87,7 @@ __all__ = [
     "figure_stiffness_comparison",
     "mesh_cycles_series",
     "draw_stiffness_and_load_sharing",
+    "StiffnessDrawing",
     "figure_stiffness_and_load_sharing",
     "REGIME_COLORS",
     "MODEL_COLORS",
@@ -87,10 +99,13 @@ __all__ = [
     "draw_friction_torques",
     "figure_friction_torques",
     "draw_film_along_path",
+    "FrictionDrawing",
+    "FilmDrawing",
     "figure_model_schematic",
     "figure_flow_chart",
     "figure_mode_shapes",
     "draw_dynamic_load",
+    "DynamicLoadDrawing",
     "along_path_static",
     "figure_dynamic_load",
     "BranchesDrawing",
