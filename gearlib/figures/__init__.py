@@ -18,9 +18,9 @@ importable from this package::
     gf.figure_involute()
 """
 
-from .style import (FONT_SMALL, LBF, LBF_PER_IN, MICROINCH, ZONE_COLORS, mark_points, PointMarks, legend_rows, show_legend_entries,
-                    autoscale_as_drawn)
-from .in_place import HIDDEN_LABEL, set_curve, joined, refit_limits, LegendInPlace
+from .style import FONT_SMALL, LBF, LBF_PER_IN, MICROINCH, ZONE_COLORS, mark_points, PointMarks
+from .in_place import (HIDDEN_LABEL, set_curve, joined, refit_limits, autoscale_as_drawn, LegendInPlace, legend_rows,
+                       show_legend_entries)
 from .geometry import (ZONE_KINDS, POINT_ORDER, involute_from_tangency, line_of_action_frame, draw_involute, figure_involute, draw_roll_angle,
                        figure_roll_angle, draw_involutes_in_action, figure_involutes_in_action, draw_tooth_load, figure_tooth_load,
                        draw_meshing_cycle, MeshingCycleDrawing, draw_contact_zones, ContactZonesDrawing, figure_meshing_cycle,

@@ -6,7 +6,8 @@ import matplotlib.pyplot as plt
 import numpy as np
 from matplotlib.figure import Figure
 
-from .style import FONT_SMALL, autoscale_as_drawn, mark_points, show_legend_entries
+from .style import FONT_SMALL, mark_points
+from .in_place import autoscale_as_drawn, show_legend_entries
 
 __all__ = [
     "figure_model_schematic", "figure_flow_chart", "figure_mode_shapes", "draw_dynamic_load", "DynamicLoadDrawing", "along_path_static",

@@ -9,7 +9,8 @@ import numpy as np
 from matplotlib.figure import Figure
 
 from ..geometry import INCH, GearPair, SpurGear
-from .style import FONT_SMALL, ZONE_COLORS, autoscale_as_drawn, show_legend_entries
+from .style import FONT_SMALL, ZONE_COLORS
+from .in_place import autoscale_as_drawn, show_legend_entries
 
 __all__ = [
     "ZONE_KINDS", "POINT_ORDER", "involute_from_tangency", "line_of_action_frame", "draw_involute",

@@ -7,7 +7,8 @@ import numpy as np
 from matplotlib.figure import Figure
 
 from ..geometry import INCH
-from .style import FONT_SMALL, autoscale_as_drawn, mark_points
+from .style import FONT_SMALL, mark_points
+from .in_place import autoscale_as_drawn
 
 __all__ = [
     "REGIME_COLORS", "MODEL_COLORS", "along_path", "draw_regimes", "figure_regimes", "draw_friction_along_path",

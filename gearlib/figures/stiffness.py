@@ -7,7 +7,8 @@ import numpy as np
 from matplotlib.figure import Figure
 
 from ..geometry import INCH
-from .style import FONT_SMALL, LBF_PER_IN, autoscale_as_drawn, show_legend_entries
+from .style import FONT_SMALL, LBF_PER_IN
+from .in_place import autoscale_as_drawn, show_legend_entries
 
 __all__ = [
     "COMPONENT_COLORS", "draw_segment_model", "figure_segment_model", "draw_fillet_foundation",
