@@ -40,7 +40,16 @@ def _subpackages() -> list[str]:
     return sorted({"gearlib" + "".join(f".{part}" for part in Path(f).parent.parts) for f in _source_files() if f.endswith(".py")})
 
 
+def _clean_environment() -> dict:
+    """The environment without what would show the source tree's gearlib (PYTHONPATH: pip then takes the tree's
+    ``gearlib.egg-info`` for an installed gearlib and skips the wheel) or another interpreter's settings."""
+    env = {k: v for k, v in os.environ.items() if k not in ("PYTHONPATH", "PYTHONHOME", "PYTHONSTARTUP")}
+    env["PYTHONNOUSERSITE"] = "1"
+    return env
+
+
 def _run(args, **kwargs) -> subprocess.CompletedProcess:
+    kwargs.setdefault("env", _clean_environment())
     result = subprocess.run([str(a) for a in args], capture_output=True, text=True, **kwargs)
     assert result.returncode == 0, f"{' '.join(map(str, args))} failed ({result.returncode}):\n{result.stdout}\n{result.stderr}"
     return result
@@ -71,8 +80,7 @@ def test_wheel_installs_into_a_fresh_environment_and_runs(tmp_path, capsys):
     (site_packages / "_gearlib_test_dependencies.pth").write_text("".join(f"{p}\n" for p in parents), encoding="utf-8")
 
     # From outside the repository, with no PYTHONPATH: every subpackage imports, and from the new environment.
-    env = {k: v for k, v in os.environ.items() if k not in ("PYTHONPATH", "PYTHONHOME", "PYTHONSTARTUP")}
-    env["PYTHONNOUSERSITE"] = "1"
+    env = _clean_environment()
     packages = _subpackages()
     assert "gearlib.dynamics" in packages
     code = ("import importlib, sys\n"

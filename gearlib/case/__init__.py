@@ -33,8 +33,8 @@ Layout::
 See :mod:`gearlib.units` for the meaning of bare numbers, and
 :data:`MODIFICATION_KEYS` for every key of a modification table.
 
-Rooms
------
+Its rooms (modules):
+
 The keys of every section, their defaults and limits live here, in the
 package; the reading of a case lives in the rooms of its seams, and every
 name below is importable from ``gearlib.case`` itself:

@@ -34,8 +34,8 @@ whose numbers are always quoted in these units: the mesh stiffness
 :mod:`gearlib.stiffness_iso`), the reduced mass per unit face width in
 kg/mm, and the ISO 1328 deviations and the tip relief in micrometres.
 
-Rooms
------
+Its rooms (modules):
+
 The constants below live here, in the package; the functions live in the
 rooms of its seams, and every name below is importable from
 ``gearlib.ratings`` itself:
