@@ -210,7 +210,9 @@ GEARLIB_PACKAGES = sorted(p.parent.name for p in (ROOT / "gearlib").glob("*/__in
 def _package_source_pages(package):
     module = importlib.import_module(f"gearlib.{package}")
     defining = {getattr(getattr(module, name), "__module__", None) for name in module.__all__}  # None: a number, a tuple
-    return sorted("_modules/" + name.replace(".", "/") for name in defining if name and name.startswith(module.__name__ + "."))
+    # the rooms' pages, and the package's own where its __init__ defines a documented object (gearlib.case does)
+    return sorted("_modules/" + name.replace(".", "/") for name in defining
+                  if name and (name.startswith(module.__name__ + ".") or name == module.__name__))
 
 
 SOURCE_PAGES = (
