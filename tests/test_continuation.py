@@ -74,3 +74,16 @@ def test_unstable_parts_only_where_asked_and_bad_input(system, sweep):
         arclength_branch(system, orbit, 0, speed_range=(2500, 9000))
     with pytest.raises(ValueError, match="max_points must be"):
         arclength_branch(system, orbit, 1, speed_range=(2500, 9000), max_points=0)
+
+
+def test_a_corrector_step_through_zero_speed_is_taken_shorter(system):
+    """At mesh damping 0.02 the trace from a fold near 1000 rpm turned so steeply that a Newton step of the
+    corrector overshot to a negative speed (-76 rpm on 21 speeds from 1000 to 9000 rpm), and the sweep raised
+    "speed_rpm must be > 0" from inside the continuation. The step is now refused and taken shorter: the sweep
+    completes, and every unstable point lies within the range at a positive speed."""
+    import dataclasses
+
+    light = dataclasses.replace(system, mesh_damping_ratio=0.02)
+    result = speed_sweep(light, np.linspace(1000, 9000, 21), unstable=True)
+    traced = np.concatenate([speeds for speeds, _, _ in result.unstable]) if result.unstable else np.array([])
+    assert np.all((traced >= 1000) & (traced <= 9000))

@@ -98,6 +98,17 @@ def _tangent(a: np.ndarray, previous: np.ndarray) -> np.ndarray:
     return t / np.linalg.norm(t)
 
 
+def _admissible(v: np.ndarray) -> bool:
+    """Whether a continuation point ``(z, speed / speed0)`` can be evaluated: finite, at a positive speed.
+
+    The corrector's Newton steps may overshoot through zero speed where the
+    branch turns steeply (nasa-baseline at mesh damping 0.02 reached
+    -528 rpm from a fold near 1000 rpm); such a step is refused and taken
+    shorter, instead of asking for the period of a negative speed.
+    """
+    return bool(np.all(np.isfinite(v)) and v[-1] > 0.0)
+
+
 def arclength_branch(system: GearSystem, orbit: DynamicResponse, direction: float, *, speed_range, max_points: int = 200,
                      stop_when_stable: bool = True) -> ArcBranch:
     """The branch through a period-1 ``orbit``, traced by pseudo-arclength continuation, around its folds.
@@ -152,6 +163,8 @@ def arclength_branch(system: GearSystem, orbit: DynamicResponse, direction: floa
                 predicted = u + h * t
                 v = predicted.copy()
                 for _ in range(ARC_NEWTON_ITERATIONS):
+                    if not _admissible(v):
+                        break
                     r, a, jac = period_map.residual(v)
                     step = np.linalg.solve(np.vstack([a, t[None, :]]), -np.concatenate([r, [t @ (v - predicted)]]))
                     v = v + step
@@ -159,8 +172,11 @@ def arclength_branch(system: GearSystem, orbit: DynamicResponse, direction: floa
                         break
                     if np.max(np.abs(step)) < ARC_TOLERANCE and np.max(np.abs(r)) < 1e3 * ARC_TOLERANCE:
                         break
+                if not _admissible(v):  # the corrector diverged, or went through zero speed: a shorter step
+                    h *= 0.5
+                    continue
                 r, a, jac = period_map.residual(v)
-                if not (np.all(np.isfinite(v)) and np.max(np.abs(r)) < 1e-6):
+                if np.max(np.abs(r)) >= 1e-6:
                     h *= 0.5
                     continue
                 t = _tangent(a, t)
