@@ -55,7 +55,9 @@ class DynamicResponse:
         Mesh force [N] and mesh deflection ``x`` [m] at every substep of those periods.
     dynamic_factor : float
         Largest dynamic load over the contact positions divided by the
-        static load (the report's definition, §III.3.1); over every period
+        static load (the report's definition, §III.3.1: the *mesh-force
+        factor*, :attr:`mesh_force_factor`; the load on one tooth is
+        :attr:`tooth_load_factor`); over every period
         of a period-k orbit or of a recorded attractor. [-]
     peak_factor : float
         Largest mesh force at any substep, step instants included, over the
@@ -148,6 +150,23 @@ class DynamicResponse:
     period_multiple: int = 1
     largest_multiplier: float | None = None
     bifurcation: str | None = None
+
+    @property
+    def mesh_force_factor(self) -> float:
+        """The dynamic factor as the report defines it (§III.3.1): the largest total mesh force over
+        the contact positions divided by the static load ``W`` (:attr:`dynamic_factor`). [-]"""
+        return self.dynamic_factor
+
+    @property
+    def tooth_load_factor(self) -> float | None:
+        """The largest load on one tooth pair over its engagement A to D (:attr:`tooth_load`) divided by
+        the static load ``W``; None where the response follows no tooth pair.
+
+        Where two pairs share the load the mesh force is the sum of two tooth
+        loads, so this is at most :attr:`mesh_force_factor` and in the
+        single-contact zone equal to it. [-]
+        """
+        return None if self.tooth_load is None else float(np.max(self.tooth_load) / self.static_load)
 
     @property
     def periodic(self) -> bool:

@@ -32,7 +32,7 @@ from .lubrication import (REGIME_COLORS, MODEL_COLORS, along_path, draw_regimes,
                           figure_friction_coefficient, draw_friction_torques, figure_friction_torques, draw_film_along_path,
                           FrictionDrawing, FilmDrawing)
 from .dynamics import (figure_model_schematic, figure_flow_chart, figure_mode_shapes, draw_dynamic_load, DynamicLoadDrawing, along_path_static,
-                       figure_dynamic_load)
+                       figure_dynamic_load, figure_dynamic_factors)
 from .study import (BranchesDrawing, draw_branches, figure_dynamic_factor, figure_response_surface, figure_response_contour, LOG_SCALE_RATIO,
                     dynamic_factor_scale, figure_parameter_effect, draw_load_effect, figure_load_effect)
 from .comparison import RATING_STYLES, ComparisonDrawing, draw_comparison, figure_comparison, rating_curves
@@ -108,6 +108,7 @@ __all__ = [
     "DynamicLoadDrawing",
     "along_path_static",
     "figure_dynamic_load",
+    "figure_dynamic_factors",
     "BranchesDrawing",
     "draw_branches",
     "figure_dynamic_factor",

@@ -11,7 +11,7 @@ from .in_place import autoscale_as_drawn, show_legend_entries
 
 __all__ = [
     "figure_model_schematic", "figure_flow_chart", "figure_mode_shapes", "draw_dynamic_load", "DynamicLoadDrawing", "along_path_static",
-    "figure_dynamic_load"
+    "figure_dynamic_load", "figure_dynamic_factors"
 ]
 
 def _spring(ax, x0, x1, y, turns=5, amplitude=0.08, **kw):
@@ -221,4 +221,43 @@ def figure_dynamic_load(responses, static_cycle=None) -> Figure:
     fig, ax = plt.subplots(figsize=(8, 5), layout="constrained")
     draw_dynamic_load(ax, responses, static_cycle)
     fig.suptitle("Figure III.3 (reproduced): dynamic tooth load along the path at several speeds (x: teeth separate)", fontsize=10)
+    return fig
+
+
+def figure_dynamic_factors(sweep, title: str | None = None) -> Figure:
+    """The two dynamic factors against speed, side by side: the mesh-force factor and the tooth-load factor.
+
+    Left, :attr:`~gearlib.study.SweepResult.mesh_force_factor` (the report's
+    dynamic factor, §III.3.1: the largest total mesh force over one mesh
+    period over the static load ``W``); right,
+    :attr:`~gearlib.study.SweepResult.tooth_load_factor` (the largest load on
+    one tooth pair over its engagement A to D over ``W``), with the
+    mesh-force factor repeated thin for comparison.  Both on the envelope of
+    the branches of ``sweep`` (where two solutions coexist, the larger
+    mesh-force factor's).
+
+    Parameters
+    ----------
+    sweep : gearlib.study.SweepResult
+        A sweep with a tooth path (``tooth_load`` not None).
+    title : str or None
+        The figure's title.
+    """
+    if sweep.tooth_load is None:
+        raise ValueError("figure_dynamic_factors needs a sweep with a tooth path (sweep.tooth_load is None)")
+    order = np.argsort(sweep.speed_rpm, kind="stable")
+    speed = sweep.speed_rpm[order]
+    mesh, tooth = sweep.mesh_force_factor[order], sweep.tooth_load_factor[order]
+    fig, (left, right) = plt.subplots(1, 2, figsize=(9, 3.8), layout="constrained", sharey=True)
+    left.plot(speed, mesh, color="C0", lw=2, label="mesh-force factor")
+    right.plot(speed, mesh, color="C0", lw=0.8, alpha=0.6, label="mesh-force factor")
+    right.plot(speed, tooth, color="C3", lw=2, label="tooth-load factor")
+    for ax, name in ((left, r"mesh force: $\max_t W_d(t)\,/\,W$"), (right, r"one tooth pair: $\max_{A\ldots D} W_i\,/\,W$")):
+        ax.axhline(1.0, color="0.5", lw=0.6)
+        ax.set_xlabel("pinion speed [rpm]")
+        ax.set_title(name, fontsize=10)
+        ax.legend(fontsize=FONT_SMALL, loc="upper right")
+    left.set_ylabel("factor over the static load W [-]")
+    left.set_ylim(bottom=0)
+    fig.suptitle(title or "The two dynamic factors against speed (envelope of both branches)", fontsize=11)
     return fig

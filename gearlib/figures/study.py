@@ -6,6 +6,7 @@ import matplotlib.pyplot as plt
 import numpy as np
 from matplotlib.figure import Figure
 
+from ..study.results import figure_peaks
 from .in_place import joined, refit_limits, set_curve
 from .style import FONT_SMALL, ZONE_COLORS
 
@@ -154,17 +155,20 @@ def figure_dynamic_factor(sweep, critical_speeds=None, label: str = "gearlib", c
         (name, other, speeds, (f"C{2 * k + 2}", f"C{2 * k + 3}"), "-.", -1) for k, (name, (other, speeds)) in enumerate((compare or {}).items())]
     for k, (name, result, speeds, (color, down_color), style, side) in enumerate(series):
         draw_branches(ax, result, color=color, label=name, lw=2 if k == 0 else 1.4, separation=k == 0, down_color=down_color, ls=style)
-        for peak in result.peaks:
-            if peak.kind in ("main", "parametric"):
-                where = {"down": ", swept down", "up": ", swept up"}.get(result.branch_of(peak), "") if result.direction == "both" else ""
-                ax.annotate(
-                    f"{peak.kind} resonance{where}\n{peak.speed_rpm:.0f} rpm, DF {peak.dynamic_factor:.2f}",
-                    # the first system's labels above and to the right of its peaks, the others' below and to the
-                    # left: two systems' peaks at nearby speeds would otherwise put their labels on each other
-                    (peak.speed_rpm, peak.dynamic_factor), xytext=(12 * side, 8 if side > 0 else -10), textcoords="offset points",
-                    fontsize=FONT_SMALL, ha="left" if side > 0 else "right", va="bottom" if side > 0 else "top", color="k" if k == 0 else color,
-                    arrowprops=dict(arrowstyle="-", color="0.4" if k == 0 else color),
-                )
+        if speeds is not None:  # each peak named from the data: mode, harmonic of the mesh frequency, branch
+            annotated = [(p.speed_rpm, p.dynamic_factor, p.label) for p in figure_peaks(result, speeds)[:None if k == 0 else 2]]
+        else:
+            annotated = [(p.speed_rpm, p.dynamic_factor, f"{p.kind} peak\n{p.speed_rpm:.0f} rpm, DF {p.dynamic_factor:.2f}")
+                         for p in result.peaks if p.kind in ("main", "parametric")]
+        for peak_speed, peak_factor, text in annotated:
+            ax.annotate(
+                text,
+                # the first system's labels above and to the right of its peaks, the others' below and to the
+                # left: two systems' peaks at nearby speeds would otherwise put their labels on each other
+                (peak_speed, peak_factor), xytext=(12 * side, 8 if side > 0 else -10), textcoords="offset points",
+                fontsize=FONT_SMALL, ha="left" if side > 0 else "right", va="bottom" if side > 0 else "top", color="k" if k == 0 else color,
+                arrowprops=dict(arrowstyle="-", color="0.4" if k == 0 else color),
+            )
         if speeds is not None:
             for n in speeds:
                 if result.speed_rpm.min() <= n <= result.speed_rpm.max():

@@ -32,7 +32,9 @@ the room that reads it: assign or monkeypatch it there
 (``gearlib.study.branches.JOIN_STEP``).
 """
 
-from .results import COEXISTENCE_TOLERANCE, ENVELOPE_FIELDS, Jump, Peak, SweepResult, find_resonance_peaks, prominent_maxima
+from .results import (COEXISTENCE_TOLERANCE, ENVELOPE_FIELDS, Jump, NamedPeak, Peak, SweepResult, figure_peaks, find_resonance_peaks,
+                      name_peaks,
+                      prominent_maxima)
 from .branches import (CARRY_PERIODS, CARRY_SPACING, CONTINUATION_DISTANCE, CONTINUATION_RELATIVE, CONTINUATION_TARGET, JOIN_STEP,
                        LANDING_LATTICE, LANDING_OFFSET, MAX_CONTINUATION_STEPS, MAX_JUMPS, MIN_CONTINUATION_STEP)
 from .seeded import (RECORDED_ENVELOPE_TOLERANCE, SAME_ORBIT_DISTANCE, SEARCH_DOMAIN, SEARCH_REACH, SEED_AMPLITUDES, SEED_FLIGHT_AMPLITUDE,
@@ -47,6 +49,9 @@ from .parameters import PARAMETERS, check_parameter, compare_systems, parameter_
 __all__ = [
     "PARAMETERS",
     "Peak",
+    "NamedPeak",
+    "name_peaks",
+    "figure_peaks",
     "Jump",
     "COEXISTENCE_TOLERANCE",
     "SweepResult",

@@ -22,6 +22,9 @@ pd = LazyModule("pandas")  # tables only: pandas is imported where one is made
 
 __all__ = [
     "Peak",
+    "NamedPeak",
+    "name_peaks",
+    "figure_peaks",
     "Jump",
     "COEXISTENCE_TOLERANCE",
     "SweepResult",
@@ -288,6 +291,19 @@ class SweepResult:
         return self.separation.any(axis=1)
 
     @property
+    def mesh_force_factor(self) -> np.ndarray:
+        """:attr:`dynamic_factor`, the report's definition (§III.3.1): at each speed the largest total
+        mesh force over the contact positions over the static load. [-]"""
+        return self.dynamic_factor
+
+    @property
+    def tooth_load_factor(self) -> np.ndarray | None:
+        """At each speed the largest load on one tooth pair over its engagement A to D
+        (:attr:`tooth_load`) over the static load; None without a tooth path.  At most
+        :attr:`mesh_force_factor` (two pairs share the mesh force in double contact). [-]"""
+        return None if self.tooth_load is None else self.tooth_load.max(axis=1) / self.static_load
+
+    @property
     def peaks(self) -> list[Peak]:
         """Resonance peaks, highest first: the main one, then the parametric one below it."""
         return find_resonance_peaks(self.speed_rpm, self.dynamic_factor)
@@ -448,6 +464,144 @@ def find_resonance_peaks(speed_rpm, dynamic_factor, prominence: float = 0.02) ->
         else:
             peaks.append(Peak(float(speed[k]), float(df[k]), "other"))
     return peaks
+
+
+BRANCH_WORDS = {"up": "swept up only (the lower branch)", "down": "swept down only (the upper branch)",
+                "both": "one solution (swept up and down alike)", "seeded": "a branch found from a seeded start"}
+"""How :func:`name_peaks` names each value of :attr:`SweepResult.branch`."""
+
+
+@dataclass(frozen=True)
+class NamedPeak:
+    """A resonance peak named from the data (:func:`name_peaks`).
+
+    Attributes
+    ----------
+    speed_rpm, dynamic_factor : float
+        The peak (:class:`Peak`). [rpm], [-]
+    branch : str
+        :attr:`SweepResult.branch` there: "up", "down", "both" or "seeded".
+    response_type : str or None
+        What kind of motion it is (:attr:`SweepResult.response_type`).
+    critical_ratios : tuple of float
+        The speed over each critical speed, lowest mode first. [-]
+    mode : int or None
+        The mode (1 = lowest) whose natural frequency a harmonic of the mesh frequency
+        meets most nearly; None where the speed is above 1.5 times every critical speed. [-]
+    harmonic : int or None
+        ``n`` of ``f_mesh = f_mode / n`` (``f_mesh = speed x teeth / 60``): the mesh
+        stiffness's ``n``-th harmonic excites that mode. [-]
+    mismatch : float
+        ``n x speed / critical speed - 1`` for that mode: how far the peak lies from the
+        harmonic's speed (negative: below it). [-]
+    band : tuple of float or None
+        The band of speeds where two solutions coexist that holds the peak. [rpm]
+    name : str
+        All of it in words.
+    label : str
+        A short form for a figure's annotation (two lines).
+    """
+
+    speed_rpm: float
+    dynamic_factor: float
+    branch: str
+    response_type: str | None
+    critical_ratios: tuple
+    mode: int | None
+    harmonic: int | None
+    mismatch: float
+    band: tuple | None
+    name: str
+    label: str = ""
+
+
+def name_peaks(sweep: SweepResult, critical_speeds, peaks=None) -> list[NamedPeak]:
+    """Name each resonance peak of a sweep by what it is: the mode, the harmonic of the mesh frequency, the branch.
+
+    A pinion speed ``n`` [rpm] gives the mesh frequency ``f_mesh = n z_1 / 60``;
+    a critical speed is the speed whose mesh frequency equals a natural
+    frequency (:mod:`gearlib.modal`), so ``f_mode / f_mesh`` is the critical
+    speed over the speed.  The nearest integer ``n >= 1`` to it is the harmonic
+    of the mesh stiffness that meets the mode there (the report's "principal
+    parametric resonance" at about half the natural frequency is ``n = 2``);
+    the mode chosen is the one it meets most nearly (smallest relative
+    mismatch).  A peak inside a band of coexisting solutions whose branch
+    ends there (a fold) is said to be so: a softening mesh bends its
+    resonances down in speed, so such a peak lies below its harmonic's speed.
+
+    Parameters
+    ----------
+    sweep : SweepResult
+        The sweep (two-way or one direction).
+    critical_speeds : array_like
+        Critical speeds, lowest first (:attr:`gearlib.modal.ModalResult.critical_speeds`). [rpm]
+    peaks : list of Peak or None
+        The peaks to name (default :attr:`SweepResult.peaks`).
+
+    Returns
+    -------
+    list of NamedPeak
+        In the order of ``peaks``.
+    """
+    critical = np.asarray(critical_speeds, dtype=float)
+    peaks = sweep.peaks if peaks is None else peaks
+    bands = sweep.bands
+    named = []
+    for peak in peaks:
+        k = int(np.flatnonzero(sweep.speed_rpm == peak.speed_rpm)[0])
+        branch = str(sweep.branch[k])
+        kind = None if sweep.response_type is None else str(sweep.response_type[k])
+        ratios = critical / peak.speed_rpm  # f_mode / f_mesh
+        band = next(((lo, hi) for lo, hi in bands if lo <= peak.speed_rpm <= hi), None)
+        folds = band is not None and branch == "down" and peak.speed_rpm == band[0]
+        mode = harmonic = None
+        mismatch = float("nan")
+        best = np.inf
+        for m, r in enumerate(ratios):
+            if r < 1 / 1.5:
+                continue
+            # a branch that folds has been bent down in speed (softening): its harmonic's speed lies above it
+            n = max(1, int(np.floor(r)) if folds else int(round(r)))
+            miss = n / r - 1
+            if abs(miss) < best:
+                best, mode, harmonic, mismatch = abs(miss), m + 1, n, float(miss)
+        if mode is None:
+            what = f"above every critical speed ({peak.speed_rpm / critical.max():.2f} of the highest)"
+        else:
+            what = (f"mode {mode}, harmonic {harmonic} of the mesh frequency (f_mesh = f_{mode}/{harmonic}; "
+                    f"{peak.speed_rpm:.0f} rpm is {peak.speed_rpm / critical[mode - 1]:.2f} of the {critical[mode - 1]:.0f} rpm critical speed, "
+                    f"{100 * mismatch:+.0f} % from {critical[mode - 1] / harmonic:.0f} rpm)")
+        where = BRANCH_WORDS.get(branch, branch)
+        if band is not None:
+            end = ("at the band's lower end, where the upper branch folds: the resonance bent down in speed by separation" if folds
+                   else "inside the band")
+            where += f", {end} (two solutions {band[0]:.0f}-{band[1]:.0f} rpm)"
+        short = {"up": "swept up", "down": "upper branch", "both": "", "seeded": "seeded branch"}.get(branch, branch)
+        head = "above the critical speeds" if mode is None else f"f_mesh = f_{mode}/{harmonic}"
+        label = f"{head}{', ' + short if short else ''}{', bent down' if folds else ''}\n{peak.speed_rpm:.0f} rpm, DF {peak.dynamic_factor:.2f}"
+        named.append(NamedPeak(float(peak.speed_rpm), float(peak.dynamic_factor), branch, kind,
+                               tuple(float(peak.speed_rpm / c) for c in critical), mode, harmonic, mismatch,
+                               None if band is None else (float(band[0]), float(band[1])), f"{what}; {where}", label))
+    return named
+
+
+def figure_peaks(sweep: SweepResult, critical_speeds) -> list[NamedPeak]:
+    """The peaks Figure III.4 names (:func:`name_peaks`): the envelope's highest, the highest of the
+    branch swept up (the curve the report computed), and the envelope's highest where the second
+    harmonic of the mesh frequency meets a mode (the report's "principal parametric resonance" near
+    half the natural frequency), each once, in that order."""
+    named = name_peaks(sweep, critical_speeds)
+    chosen = named[:1]
+    if sweep.up is not None:
+        up = sweep.up.peaks
+        chosen += name_peaks(sweep.up, critical_speeds, up[:1])
+    chosen += [p for p in named if p.harmonic == 2][:1]
+    unique, seen = [], set()
+    for p in chosen:
+        if p.speed_rpm not in seen:
+            unique.append(p)
+            seen.add(p.speed_rpm)
+    return unique
 
 
 def one_way_result(responses, label, direction, complete=True) -> SweepResult:
