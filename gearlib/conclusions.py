@@ -25,7 +25,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from .study import SweepResult
+from .study import SweepResult, name_peaks
 
 LBF = 4.4482216152605  # [N]
 
@@ -121,18 +121,58 @@ def remark_5(case, sweep: SweepResult) -> Verdict:
                    f"{100 * share:.0f} % of the separated points (on the envelope) lie in the double-contact zone", {"share": share})
 
 
-def remark_6(sweep: SweepResult) -> Verdict:
-    """6: the dynamic load rises with speed to a natural frequency and falls rapidly beyond it."""
+def remark_6(sweep: SweepResult, critical_speeds=None) -> Verdict:
+    """6: the dynamic load rises with speed to a natural frequency and falls rapidly beyond it.
+
+    With ``critical_speeds`` [rpm] the verdict also tests where the peaks are
+    (:func:`gearlib.study.name_peaks`): the highest peak swept up (the
+    report's curve) must be the first harmonic of the mesh frequency meeting
+    the highest mode (the mesh mode), within 25 % below its critical speed
+    (a separating mesh bends it down), and the envelope's highest peak is
+    named beside it.
+    """
     speed, peak = envelope_peak(sweep)
     top = max([high for _, high in sweep.bands], default=speed)
     above = sweep.dynamic_factor[sweep.speed_rpm > 1.3 * top]
     below = sweep.dynamic_factor[sweep.speed_rpm < 0.5 * speed]
     highest_above = float(above.max()) if above.size else float("nan")
     holds = above.size > 0 and below.size > 0 and peak > below.max() and highest_above < 0.6 * peak
-    return Verdict("6", bool(holds),
-                   f"the envelope peaks at {peak:.2f} near {speed:.0f} rpm; beyond 1.3 times the top of the band "
-                   f"({1.3 * top:.0f} rpm) it is at most {highest_above:.2f}",
-                   {"peak": peak, "peak_speed_rpm": speed, "highest_above": highest_above})
+    text = (f"the envelope peaks at {peak:.2f} near {speed:.0f} rpm; beyond 1.3 times the top of the band "
+            f"({1.3 * top:.0f} rpm) it is at most {highest_above:.2f}")
+    numbers = {"peak": peak, "peak_speed_rpm": speed, "highest_above": highest_above}
+    if critical_speeds is not None:
+        critical = np.asarray(critical_speeds, dtype=float)
+        upward = sweep.up if sweep.up is not None else sweep
+        up_named = name_peaks(upward, critical, upward.peaks[:1])[0]
+        env_named = name_peaks(sweep, critical, sweep.peaks[:1])[0]
+        at_mode = up_named.mode == critical.size and up_named.harmonic == 1 and 0.75 <= up_named.critical_ratios[-1] <= 1.05
+        holds = holds and at_mode
+        text += (f"; swept up the highest peak, {up_named.dynamic_factor:.2f} at {up_named.speed_rpm:.0f} rpm, is {up_named.name}; "
+                 f"the envelope's, is {env_named.name}")
+        numbers |= {"up_peak": up_named, "envelope_peak": env_named}
+    return Verdict("6", bool(holds), text, numbers)
+
+
+def damping_peaks(damping: dict) -> dict:
+    """The peaks of each sweep of a damping study, the numbers the chapters print about damping.
+
+    ``damping``: ``{mesh damping ratio: two-way sweep}``, on one grid.  For each
+    ratio: ``up`` the highest point of the branch swept up (speed [rpm],
+    dynamic factor [-]); ``down`` the highest of the branch swept down; ``envelope``
+    the highest of the envelope of every stable solution, with its branch; and
+    ``band`` the widest band of two solutions [rpm] (0 without one).  The
+    parametric study's damping player and the discussion's Exercise 1 print
+    these, so they cannot disagree.
+    """
+    table = {}
+    for value, s in damping.items():
+        k = int(np.argmax(s.dynamic_factor))
+        down = s.down if s.down is not None else s
+        j = int(np.argmax(down.dynamic_factor))
+        table[value] = {"up": up_peak(s), "down": (float(down.speed_rpm[j]), float(down.dynamic_factor[j])),
+                        "envelope": (float(s.speed_rpm[k]), float(s.dynamic_factor[k]), str(s.branch[k])),
+                        "band": max((hi - lo for lo, hi in s.bands), default=0.0)}
+    return table
 
 
 def remark_7(case, sweep: SweepResult) -> Verdict:
@@ -148,6 +188,58 @@ def remark_7(case, sweep: SweepResult) -> Verdict:
                    f"at the envelope's peak ({sweep.speed_rpm[k]:.0f} rpm) the largest tooth load is at {degrees[0]:.1f} deg "
                    f"of roll, on a path A {degrees[1]:.1f}, B {degrees[2]:.1f}, C {degrees[3]:.1f}, D {degrees[4]:.1f} deg",
                    {"roll_deg": float(degrees[0])})
+
+
+def _near_tip(distance, pts) -> np.ndarray:
+    """Whether points at ``distance`` from T1 [m] lie in the outer half of a double-contact zone (A to the
+    middle of AB, or the middle of CD to D): near a tooth's tip (the gear's at A, the pinion's at D)."""
+    distance = np.asarray(distance)
+    return (distance > pts["C"] + 0.5 * (pts["D"] - pts["C"])) | (distance < pts["A"] + 0.5 * (pts["B"] - pts["A"]))
+
+
+def static_tooth_load(case, sweep: SweepResult) -> np.ndarray:
+    """The static load of one tooth pair at each position of ``sweep``'s tooth path (A to D,
+    :attr:`SweepResult.tooth_roll_angle`), from the case's static load sharing. [N]"""
+    cycle = case.mesh_cycle()
+    position, load = cycle.along_path(cycle.load)
+    order = np.argsort(position)
+    return np.interp(sweep.tooth_roll_angle * case.pair.pinion.base_radius, position[order], load[order])
+
+
+def remark_7_readings(case, sweep: SweepResult) -> tuple[Verdict, Verdict]:
+    """7 read both ways the report's Figure III.5 can mean "the dynamic factor" at a contact position.
+
+    The report (§III.3.1): Figure III.5's vertical axis is "the dynamic factor, defined by the ratio
+    of the dynamic load to the static load", at each of its contact positions.  Along one tooth
+    pair's engagement (A to D) that ratio is read two ways: the tooth's dynamic load over the static
+    load ``W`` (the tooth-load factor's reading), or over the static load *that tooth carries at
+    that position* (its share of ``W``, small where a pair enters or leaves the mesh).  Each
+    verdict says where the largest value lies at every speed of the envelope, and holds when it
+    lies near a tooth tip (:func:`_near_tip`) at the envelope's peak and at most speeds.
+
+    Returns
+    -------
+    (Verdict, Verdict)
+        Over ``W``; over the static tooth load.
+    """
+    rb = case.pair.pinion.base_radius
+    pts = case.pair.line_of_action_points
+    distance = sweep.tooth_roll_angle * rb
+    static = np.maximum(static_tooth_load(case, sweep), 1e-3 * sweep.static_load)
+    peak = int(np.argmax(sweep.dynamic_factor))
+    path = "on a path A {:.1f}, B {:.1f}, C {:.1f}, D {:.1f} deg".format(*np.degrees([pts[k] / rb for k in "ABCD"]))
+    verdicts = []
+    for name, ratio in (("over the static load W", sweep.tooth_load / sweep.static_load),
+                        ("over the static load of the tooth at that position", sweep.tooth_load / static[None, :])):
+        where = np.argmax(ratio, axis=1)
+        tip = _near_tip(distance[where], pts)
+        share = float(tip.mean())
+        at_peak = float(np.degrees(distance[where[peak]] / rb))
+        verdicts.append(Verdict("7", bool(tip[peak]) and share > 0.5,
+                                f"read {name}, the largest value lies near a tooth tip at {100 * share:.0f} % of the speeds; at the "
+                                f"envelope's peak ({sweep.speed_rpm[peak]:.0f} rpm) at {at_peak:.1f} deg of roll ({ratio[peak].max():.2f}), {path}",
+                                {"share_near_tip": share, "roll_deg_at_peak": at_peak, "largest_at_peak": float(ratio[peak].max())}))
+    return verdicts[0], verdicts[1]
 
 
 def remark_8(loads: dict) -> Verdict:
