@@ -565,7 +565,9 @@ def name_peaks(sweep: SweepResult, critical_speeds, peaks=None) -> list[NamedPea
             miss = n / r - 1
             if abs(miss) < best:
                 best, mode, harmonic, mismatch = abs(miss), m + 1, n, float(miss)
-        if mode is None:
+        if mode is None and critical.size == 0:
+            what = "no critical speed given"
+        elif mode is None:
             what = f"above every critical speed ({peak.speed_rpm / critical.max():.2f} of the highest)"
         else:
             what = (f"mode {mode}, harmonic {harmonic} of the mesh frequency (f_mesh = f_{mode}/{harmonic}; "
