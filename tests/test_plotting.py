@@ -92,6 +92,7 @@ FIGURES = {
     "figure_mode_shapes": lambda i: gf.figure_mode_shapes(i["system"].modal()),
     "figure_dynamic_load": lambda i: gf.figure_dynamic_load(i["responses"], i["cycle"]),
     "figure_dynamic_factor": lambda i: gf.figure_dynamic_factor(i["sweep"], i["system"].modal().critical_speeds),
+    "figure_dynamic_factors": lambda i: gf.figure_dynamic_factors(i["sweep"]),
     "figure_dynamic_factor compared": lambda i: gf.figure_dynamic_factor(i["sweep"], label="a", compare={"b": (i["sweep"], [])}),
     "figure_response_surface": lambda i: gf.figure_response_surface(i["sweep"]),
     "figure_response_contour": lambda i: gf.figure_response_contour(i["sweep"]),

@@ -252,7 +252,7 @@ def figure_dynamic_factors(sweep, title: str | None = None) -> Figure:
     left.plot(speed, mesh, color="C0", lw=2, label="mesh-force factor")
     right.plot(speed, mesh, color="C0", lw=0.8, alpha=0.6, label="mesh-force factor")
     right.plot(speed, tooth, color="C3", lw=2, label="tooth-load factor")
-    for ax, name in ((left, r"mesh force: $\max_t W_d(t)\,/\,W$"), (right, r"one tooth pair: $\max_{A\ldots D} W_i\,/\,W$")):
+    for ax, name in ((left, "largest total mesh force / W"), (right, "largest load on one tooth pair (A to D) / W")):
         ax.axhline(1.0, color="0.5", lw=0.6)
         ax.set_xlabel("pinion speed [rpm]")
         ax.set_title(name, fontsize=10)
