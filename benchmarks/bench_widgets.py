@@ -124,7 +124,7 @@ def slider_values(control) -> list:
 def choice_values(control) -> list:
     """Each option other than the current one, then the current one again."""
     default = control.value
-    return [o for o in control.options if o != default] + [default]
+    return [o for o in explorers.option_values(control) if o != default] + [default]
 
 
 class Timer:

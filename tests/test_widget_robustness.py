@@ -97,7 +97,7 @@ def control_range(control):
     (lo, hi) tuple within [lo, hi]).
     """
     if is_choice(control):
-        return ("choice", tuple(control.options))
+        return ("choice", tuple(explorers.option_values(control)))
     if isinstance(control, w.FloatLogSlider):
         return ("log", control.base**control.min, control.base**control.max, None)
     if isinstance(control, (w.FloatRangeSlider, w.IntRangeSlider)):
@@ -171,7 +171,7 @@ def corner_states(explorer, defaults):
     default_combo = {k: defaults[k] for k in choice_names}
     combos = [{}]
     for name in choice_names:
-        combos = [{**combo, name: option} for combo in combos for option in explorer.controls[name].options]
+        combos = [{**combo, name: option} for combo in combos for option in explorers.option_values(explorer.controls[name])]
     set_state(explorer, defaults, {})
     default_ranges = controls_and_ranges(explorer)
     states = []
@@ -226,7 +226,7 @@ def random_state(explorer, data):
     state = {}
     for name, control in explorer.controls.items():
         if is_choice(control):
-            state[name] = data.draw(st.sampled_from(tuple(control.options)), label=name)
+            state[name] = data.draw(st.sampled_from(tuple(explorers.option_values(control))), label=name)
         elif control_range(control)[0] == "range":
             state[name] = at_fraction(data.draw(st.tuples(fraction, fraction), label=f"{name} (fractions)"))
         else:

@@ -10,7 +10,7 @@ from hypothesis import given, settings  # noqa: E402
 from hypothesis import strategies as st  # noqa: E402
 
 from gearlib.geometry import INCH  # noqa: E402
-from gearlib.explorers import PITCH_SYSTEMS, geometry_explorer  # noqa: E402
+from gearlib.explorers import PITCH_SYSTEMS, geometry_explorer, option_values  # noqa: E402
 
 
 @pytest.fixture(scope="module")
@@ -157,7 +157,7 @@ def test_lubrication_explorer_draws_or_explains(lubrication, data):
     with lubrication.hold_updates():
         for name, control in lubrication.controls.items():
             if name == "model":
-                control.value = data.draw(st.sampled_from(control.options))
+                control.value = data.draw(st.sampled_from(option_values(control)))
             else:
                 control.value = data.draw(st.floats(control.min if not hasattr(control, "base") else 10**control.min,
                                                     control.max if not hasattr(control, "base") else 10**control.max))
@@ -207,7 +207,7 @@ def test_dynamics_explorer_draws_the_static_start_first_then_the_other_solutions
     assert dynamics.redraws == redraws + 1 and dynamics.refinements == refinements + 1
     solutions = dynamics.result[3]
     assert solutions.from_static is dynamics.response and solutions.coexisting
-    assert "looking" not in dynamics.readout.value and dynamics.status.value == ""
+    assert "looking" not in dynamics.readout.value and dynamics.status.value == explorer_base().STATUS_IDLE
     assert len(dynamics.axes["load"].get_lines()) > 2  # both solutions and the static load
     dynamics.controls["speed"].value = 1000.0
 
@@ -244,10 +244,10 @@ def test_study_explorer_sweeps_live():
     explorer.controls["parameter"].value = "tooth_stiffness_scale"
     assert explorer.controls["value"].description.startswith("tooth stiffness")
     explorer.controls["value"].value = 1.5
-    assert explorer.sweep.label == "tooth_stiffness_scale = 1.5"
+    assert explorer.sweep.label == "tooth stiffness × 1.50"
     assert "main resonance" in explorer.readout.value
     lines = [ln.get_label() for ln in explorer.axes["sweep"].get_lines()]
-    assert "base case, swept up" in lines and "tooth_stiffness_scale = 1.5, swept up" in lines  # both branches (issue 14)
+    assert "base case, swept up" in lines and "tooth stiffness × 1.50, swept up" in lines  # both branches (issue 14)
 
 
 def test_comparison_explorer_redraws():
@@ -387,18 +387,18 @@ def test_study_dropdown_clamps_a_base_value_outside_the_slider():
     explorer.controls["parameter"].value = "transmitted_load"
     assert explorer.controls["value"].value == STUDY_SLIDERS["transmitted_load"][2]  # 5000 lbf, the slider's top
     assert not explorer.is_base_value("transmitted_load", explorer.controls["value"].value)  # a varied case, solved
-    assert explorer.sweep.label == "transmitted_load = 5000"
+    assert explorer.sweep.label == "load 5000 lbf"
 
 
 def test_study_remembers_sweeps_by_their_parameters(study):
     study.controls["parameter"].value = "mesh_damping_ratio"
     study.controls["value"].value = 0.2
-    assert [c.label for c in study.solver_calls] == ["mesh_damping_ratio = 0.2"]
+    assert [c.label for c in study.solver_calls] == ["mesh damping ratio 0.20"]
     assert study.solver_calls[0].speeds == 8
     study.controls["value"].value = 0.1  # the base case
     assert study.solver_calls == []
     study.controls["value"].value = 0.2  # seen before
-    assert study.solver_calls == [] and study.sweep.label == "mesh_damping_ratio = 0.2"
+    assert study.solver_calls == [] and study.sweep.label == "mesh damping ratio 0.20"
 
 
 @pytest.fixture
@@ -423,15 +423,14 @@ def readout_and_status_states(explorer):
 
 
 def test_a_slow_explorer_shows_that_it_computes(damping_study):
-    from gearlib.explorers import BUSY_READOUT, BUSY_STATUS
+    from gearlib.explorers import BUSY_STATUS, STATUS_IDLE, status_html
 
     seen = readout_and_status_states(damping_study)
     damping_study.controls["value"].value = 0.12
-    assert seen["readout"][0].startswith(BUSY_READOUT) and "computing" in seen["readout"][0]
-    assert not seen["readout"][-1].startswith(BUSY_READOUT) and "main resonance" in seen["readout"][-1]
+    # the readout is never replaced by a "computing" line (issue 27): it changes to the new values only
+    assert all("computing" not in value for value in seen["readout"]) and "main resonance" in seen["readout"][-1]
     # computing (dimmed), drawn with the branch swept up; then the branch swept down (a refinement), drawn
-    refining = f"<span class='gearlib-computing' style='color:#555'>&#8987; {damping_study.refine_status}</span>"
-    assert seen["status"] == [BUSY_STATUS + explorer_base().BUSY_STYLE, "", refining, ""]
+    assert seen["status"] == [BUSY_STATUS, STATUS_IDLE, status_html(damping_study.refine_status), STATUS_IDLE]
     assert "sweeping" in seen["readout"][-2] and "sweeping" not in seen["readout"][-1] and damping_study.sweep.direction == "both"
     assert not damping_study.busy and explorer_base().BUSY_CLASS not in damping_study.output._dom_classes
 
@@ -450,7 +449,7 @@ def test_a_fast_explorer_shows_busy_only_after_a_slow_redraw(explorer):
     assert seen["status"] == []
     explorer.last_seconds = 1.0  # as if the last redraw had taken a second
     explorer.controls["speed"].value = 1000.0
-    assert seen["status"][0].startswith(explorer_base().BUSY_STATUS) and seen["status"][-1] == ""
+    assert seen["status"][0] == explorer_base().BUSY_STATUS and seen["status"][-1] == explorer_base().STATUS_IDLE
 
 
 def test_values_that_come_while_computing_are_coalesced(damping_study):
@@ -476,7 +475,7 @@ def test_values_that_come_while_computing_are_coalesced(damping_study):
     assert computed == [0.26, 0.29]  # 0.27 and 0.28 were never computed
     assert busy_meanwhile == [True, True, True]
     assert (damping_study.requests - requests, damping_study.computations - computations) == (4, 2)
-    assert damping_study.sweep.label == "mesh_damping_ratio = 0.29" and not damping_study.busy
+    assert damping_study.sweep.label == "mesh damping ratio 0.29" and not damping_study.busy
 
 
 def test_a_deferred_redraw_computes_only_the_latest_values(damping_study):
@@ -491,7 +490,7 @@ def test_a_deferred_redraw_computes_only_the_latest_values(damping_study):
     finally:
         damping_study.dispatch = explorer_base().run_in_thread_from_browser
     assert damping_study.computations == computations + 1 and not damping_study.busy
-    assert damping_study.sweep.label == "mesh_damping_ratio = 0.18"
+    assert damping_study.sweep.label == "mesh damping ratio 0.18"
 
 
 def test_a_change_from_the_browser_computes_in_a_worker_thread(damping_study, monkeypatch):
@@ -524,7 +523,7 @@ def test_a_change_from_the_browser_computes_in_a_worker_thread(damping_study, mo
         del damping_study.compute
     assert not damping_study.busy
     assert computed == [(0.21, False), (0.23, False)]  # in the worker; 0.22 came while busy and was replaced
-    assert damping_study.sweep.label == "mesh_damping_ratio = 0.23"
+    assert damping_study.sweep.label == "mesh damping ratio 0.23"
 
 
 def test_an_unexpected_error_leaves_the_explorer_usable(damping_study):
@@ -537,9 +536,9 @@ def test_an_unexpected_error_leaves_the_explorer_usable(damping_study):
             damping_study.controls["value"].value = 0.24
     finally:
         del damping_study.compute
-    assert not damping_study.busy and damping_study.status.value == ""
+    assert not damping_study.busy and damping_study.status.value == explorer_base().STATUS_IDLE
     damping_study.controls["value"].value = 0.25
-    assert damping_study.sweep.label == "mesh_damping_ratio = 0.25"
+    assert damping_study.sweep.label == "mesh damping ratio 0.25"
 
 
 def test_comparison_accuracy_grades_solve_nothing():
@@ -639,7 +638,8 @@ def test_save_buttons_write_the_figure_and_its_curves(builder, tmp_path, monkeyp
     png.click()
     csv.click()
     assert sorted(p.name for p in tmp_path.iterdir()) == [f"{builder}-1.csv", f"{builder}-1.png", f"{builder}-2.png"]
-    assert f"{builder}-1.csv" in saved.value
+    # issue 27: the message keeps both kinds' confirmations, the PNG's (the latest one) and then the CSV's
+    assert f"{builder}-2.png" in saved.value and f"{builder}-1.csv" in saved.value and f"{builder}-1.png" not in saved.value
     image = mpimg.imread(tmp_path / f"{builder}-1.png")
     assert image.shape[1] == round(explorer.figure.get_figwidth() * 150)  # 150 dpi
     table = pd.read_csv(tmp_path / f"{builder}-1.csv")
@@ -750,3 +750,155 @@ def test_an_updated_figure_equals_one_drawn_anew(builder):
         assert in_place.message == anew.message
         np.testing.assert_array_equal(_image(in_place), _image(anew), err_msg=str(values))
         assert in_place.figure_data().equals(anew.figure_data()), values
+
+
+# ---------------------------------------------------------------------------
+# Issue 27, "The explorers, live": nothing moves while computing, readouts from what the figure draws,
+# names and units for people, sliders wide enough, the stiffness explorer within a 900 px window.
+# ---------------------------------------------------------------------------
+
+import re  # noqa: E402
+
+
+def _blocks(markup: str) -> int:
+    """Lines of an HTML value: its block elements and line breaks (a text alone is one)."""
+    return max(1, len(re.findall(r"<(?:p|tr|br|div|li|h\d)\b", markup)))
+
+
+def test_status_and_readout_keep_their_height_while_computing():
+    """Issue 27: while computing, the status line appeared (28 px) and the readout collapsed to one "computing"
+    line, so the figure below moved several times a redraw.  Now the status holds one line in both states, the
+    readout keeps its content (greyed by a class) and only the picture dims."""
+    from gearlib import explorers
+    from gearlib.explorers import BUSY_CLASS, BUSY_READOUT_CLASS, BUSY_STATUS, STATUS_CLASS, STATUS_IDLE
+
+    explorer = explorers.quiet_gears_explorer()  # may_be_slow: shows the busy state at every redraw
+    idle = (explorer.status.value, explorer.readout.value)
+    seen = []
+    compute = explorer.compute
+
+    def watched(values):
+        seen.append((explorer.status.value, explorer.readout.value, set(explorer.readout._dom_classes), set(explorer.output._dom_classes)))
+        return compute(values)
+
+    explorer.compute = watched
+    try:
+        explorer.controls["speed"].value = explorer.controls["speed"].value + 500.0
+    finally:
+        del explorer.compute
+    (status, readout, readout_classes, output_classes), = seen
+    assert status == BUSY_STATUS and idle[0] == explorer.status.value == STATUS_IDLE
+    assert _blocks(status) == _blocks(STATUS_IDLE) == 1 and status.count(STATUS_CLASS) == STATUS_IDLE.count(STATUS_CLASS) == 1
+    assert readout == idle[1]  # the readout's content (so its height) stays while computing
+    assert BUSY_READOUT_CLASS in readout_classes and BUSY_CLASS in output_classes
+    assert BUSY_READOUT_CLASS not in explorer.readout._dom_classes and BUSY_CLASS not in explorer.output._dom_classes
+    assert _blocks(explorer.readout.value) == _blocks(idle[1])  # the same rows for the new values
+    # the rules come with the explorer (not with the busy status): the status line never wraps to two lines
+    style = explorers.EXPLORER_STYLE
+    assert f".{STATUS_CLASS} {{display: block; white-space: nowrap" in style and f".{BUSY_CLASS} {{opacity" in style
+
+
+def test_the_study_readout_keeps_its_rows_from_quick_to_refined(damping_study):
+    """The readout of the branch swept up and of the two-way sweep that follows have the same rows."""
+    seen = readout_and_status_states(damping_study)
+    damping_study.controls["value"].value = 0.14
+    assert len(seen["readout"]) >= 2 and "sweeping" in seen["readout"][0]
+    assert len({_blocks(value) for value in seen["readout"]}) == 1
+
+
+def _synthetic_sweep(speed, factor, attracting):
+    from gearlib.study import SweepResult
+
+    n = speed.size
+    return SweepResult(speed_rpm=speed, dynamic_factor=factor, dynamic_load=np.ones((n, 2)), tooth_load=None,
+                       separation=np.zeros((n, 2), bool), converged=np.ones(n, bool), stable=np.asarray(attracting, bool),
+                       static_load=1.0)
+
+
+def test_the_study_readout_skips_solutions_that_are_not_stable():
+    """Issue 27: at damping 0.01 the readout named "parametric resonance 1250 rpm, DF 5.195", a value flagged not
+    stable that the figure does not draw, beside curves near 2.2.  A sweep with such a point: the finder over every
+    point (SweepResult.peaks) names it; the readout, over the attracting solutions only, does not."""
+    from gearlib.explorers import readout_peaks
+
+    speed = np.linspace(1000.0, 8000.0, 71)
+    factor = 1.5 + 4.0 * np.exp(-((speed - 4700.0) / 300.0) ** 2) + 0.7 * np.exp(-((speed - 2400.0) / 200.0) ** 2)
+    spike = int(np.argmin(abs(speed - 2000.0)))
+    factor[spike], attracting = 5.195, np.arange(speed.size) != spike
+    sweep = _synthetic_sweep(speed, factor, attracting)
+    named = {p.kind: p for p in sweep.peaks}
+    assert named["parametric"].speed_rpm == 2000.0  # what the readout showed before
+    peaks = readout_peaks(sweep)
+    assert peaks["main"].speed_rpm == 4700.0 and peaks["parametric"].speed_rpm == 2400.0
+    assert peaks["parametric"].dynamic_factor == pytest.approx(2.2, abs=0.01)
+
+
+def test_a_peak_name_does_not_flip_on_a_tie():
+    """Issue 27: two peaks 0.002 apart took turns as the "parametric resonance" (2960 and 1464 rpm) as the upper
+    speed moved by 100 rpm.  Two candidates whose dynamic factors swap by 0.002: the highest-first rule swaps the
+    name, the readout's tie-break (within 1 %: the more prominent) keeps it."""
+    from gearlib.explorers import readout_peaks
+    from gearlib.study import find_resonance_peaks
+
+    speed = np.linspace(1000.0, 6000.0, 101)
+    main = 4.0 * np.exp(-((speed - 4800.0) / 250.0) ** 2)
+    broad = 1.0 * np.exp(-((speed - 2960.0) / 250.0) ** 2)  # prominent: 1 above the valleys on both sides
+    narrow = 0.2 * np.exp(-((speed - 1464.0) / 60.0) ** 2)  # 0.2 above a shelf that starts higher at 1000 rpm
+    shelf = 1.0 + 0.7 * (speed < 2000.0) + 0.4 * np.exp(-(speed - 1000.0) / 100.0)
+    factor = shelf + main + narrow
+    at_narrow, at_broad = np.argmin(abs(speed - 1464.0)), np.argmin(abs(speed - 2960.0))
+    names = []
+    for offset in (-0.002, 0.002):  # the broad peak 0.002 below the narrow one, then 0.002 above it
+        curve = factor + broad * (factor[at_narrow] + offset - factor[at_broad]) / broad[at_broad]
+        old = next(p.speed_rpm for p in find_resonance_peaks(speed, curve) if p.kind == "parametric")
+        new = readout_peaks(_synthetic_sweep(speed, curve, np.ones(speed.size, bool)))["parametric"].speed_rpm
+        names.append((old, new))
+    (old_1, new_1), (old_2, new_2) = names
+    assert old_1 != old_2  # the rule by height alone flips
+    assert new_1 == new_2 == 2950.0  # the more prominent peak both times (the grid point nearest 2960 rpm)
+
+
+def test_names_and_units_for_people():
+    """Issue 27: dropdowns and legends say "mesh damping ratio 0.10", not ``mesh_damping_ratio = 0.1``; chapter 8's
+    readout gives the relief in µin, the unit of its slider."""
+    from gearlib import explorers
+
+    study = explorers.study_explorer(points=12)
+    labels = [label for label, _ in study.controls["parameter"].options]
+    assert "mesh damping ratio" in labels and not any("_" in label for label in labels)
+    assert explorers.option_values(study.controls["parameter"])[0] == "transmitted_load"
+    legend = [t.get_text() for t in study.axes["sweep"].get_legend().get_texts()]
+    assert "mesh damping ratio 0.10, swept up" in legend and not any("_" in t or " = " in t for t in legend)
+    assert explorers.parameter_label("transmitted_load", 1000.0) == "load 1000 lbf"
+    lubrication = explorers.lubrication_explorer()
+    assert ("Benedict-Kelley", "benedict-kelley") in lubrication.controls["model"].options
+
+    quiet = explorers.quiet_gears_explorer()
+    quiet.controls["tip_relief"].value = 750.0
+    assert "750 µin" in quiet.readout.value and "µm" not in quiet.readout.value
+
+
+def test_sliders_fill_their_column_and_the_columns_share_the_width():
+    """Issue 27: sliders of about 110 px (fixed 330 px, 145 px of it the description) moved the stiffness
+    explorer's load from 386 to 1201 lbf in a 60 px drag.  Each slider fills its column; the columns grow with the
+    page (at least 330 px each) and wrap below that."""
+    from gearlib import explorers
+
+    stiffness = explorers.stiffness_explorer()
+    row = next(child for child in stiffness.widget.children if isinstance(child, type(stiffness.widget)) or child.__class__.__name__ == "HBox")
+    columns = row.children
+    assert len(columns) == 2 and all(c.layout.flex == "1 1 0" and c.layout.min_width == explorers.COLUMN_MIN_WIDTH for c in columns)
+    assert row.layout.flex_flow == "row wrap"
+    assert all(control.layout.width == "100%" for control in stiffness.controls.values())
+
+
+def test_the_stiffness_explorer_fits_a_900_px_window():
+    """Issue 27: the stiffness explorer was 1060 px tall (its figure 6 in, 600 px).  Its figure is now at most
+    460 px tall live (100 dpi), which with its five rows of controls beside the readout (each control 28 px and its
+    margins, the readout's six rows), the status line and the save buttons stays within 900 px."""
+    from gearlib import explorers
+
+    stiffness = explorers.stiffness_explorer()
+    figure_px = stiffness.figure.get_figheight() * stiffness.figure.dpi
+    controls_px = 32 * max(5, 4 + 6 * 22 / 32)  # the taller column: 5 sliders, or 4 and the readout's 6 rows
+    assert figure_px <= 460 and figure_px + controls_px + 28 + 36 + 30 <= 900  # status line, buttons, style widget

@@ -25,14 +25,14 @@ sweeps remember them (:class:`SweepingExplorer`).  Time them with
 """
 
 from .rendering import show_figure, LIVE_PNG_COMPRESSION, agg_canvas, encode_png, StaticPlayer
-from .base import (run_in_thread_from_browser, LRU, notes_html, SLIDER_STYLE, SLIDER_LAYOUT, make_slider, speed_range_slider, BUSY_SECONDS,
-                   BUSY_STATUS, BUSY_READOUT, BUSY_CLASS, BUSY_STYLE, EXPLORER_CLASS, RANGE_CLASS, EXPLORER_STYLE, LIVE_RC, Explorer,
+from .base import (run_in_thread_from_browser, LRU, notes_html, SLIDER_STYLE, SLIDER_LAYOUT, make_slider, option_values, speed_range_slider, BUSY_SECONDS,
+                   STATUS_CLASS, STATUS_IDLE, BUSY_STATUS, BUSY_CLASS, BUSY_READOUT_CLASS, BUSY_STYLE, status_html, COLUMN_MIN_WIDTH, EXPLORER_CLASS, RANGE_CLASS, EXPLORER_STYLE, LIVE_RC, Explorer,
                    two_columns, SolverCall, SweepingExplorer)
 from .geometry import PITCH_SYSTEMS, pair_from_controls, geometry_readout, GeometryExplorer, geometry_explorer
 from .stiffness import StiffnessExplorer, stiffness_explorer
 from .lubrication import LubricationExplorer, lubrication_explorer
 from .dynamics import DynamicsExplorer, dynamics_explorer
-from .study import STUDY_SLIDERS, study_base_value, StudyExplorer, study_explorer
+from .study import PEAK_TIE_TOLERANCE, STUDY_SLIDERS, parameter_label, readout_peaks, study_base_value, StudyExplorer, study_explorer
 from .comparison import ComparisonExplorer, comparison_explorer
 from .quiet import QuietGearsExplorer, quiet_gears_explorer
 
@@ -48,12 +48,17 @@ __all__ = [
     "SLIDER_STYLE",
     "SLIDER_LAYOUT",
     "make_slider",
+    "option_values",
     "speed_range_slider",
     "BUSY_SECONDS",
+    "STATUS_CLASS",
+    "STATUS_IDLE",
     "BUSY_STATUS",
-    "BUSY_READOUT",
     "BUSY_CLASS",
+    "BUSY_READOUT_CLASS",
     "BUSY_STYLE",
+    "status_html",
+    "COLUMN_MIN_WIDTH",
     "EXPLORER_CLASS",
     "RANGE_CLASS",
     "EXPLORER_STYLE",
@@ -74,6 +79,9 @@ __all__ = [
     "DynamicsExplorer",
     "dynamics_explorer",
     "STUDY_SLIDERS",
+    "PEAK_TIE_TOLERANCE",
+    "parameter_label",
+    "readout_peaks",
     "study_base_value",
     "StudyExplorer",
     "study_explorer",

@@ -34,8 +34,9 @@ from ..geometry import GearInputError, GeometryWarning
 from .rendering import LIVE_PNG_COMPRESSION, StaticPlayer, agg_canvas, encode_png, show_figure
 
 __all__ = [
-    "run_in_thread_from_browser", "LRU", "notes_html", "SLIDER_STYLE", "SLIDER_LAYOUT", "make_slider",
-    "speed_range_slider", "BUSY_SECONDS", "BUSY_STATUS", "BUSY_READOUT", "BUSY_CLASS", "BUSY_STYLE",
+    "run_in_thread_from_browser", "LRU", "notes_html", "SLIDER_STYLE", "SLIDER_LAYOUT", "make_slider", "option_values",
+    "speed_range_slider", "BUSY_SECONDS", "STATUS_CLASS", "STATUS_IDLE", "BUSY_STATUS", "BUSY_CLASS",
+    "BUSY_READOUT_CLASS", "BUSY_STYLE", "status_html", "COLUMN_MIN_WIDTH",
     "EXPLORER_CLASS", "RANGE_CLASS", "EXPLORER_STYLE", "LIVE_RC", "Explorer", "two_columns", "SolverCall",
     "SweepingExplorer"
 ]
@@ -122,8 +123,11 @@ def notes_html(notes) -> str:
 
 
 SLIDER_STYLE = {"description_width": "145px"}
-# Each column fits the book's ~690 px content column; the two wrap when narrower.
-SLIDER_LAYOUT = {"width": "330px", "max_width": "100%"}
+# A control fills its column (two_columns): the columns share the width the explorer has, at least COLUMN_MIN_WIDTH
+# each, and wrap onto two rows below that, so a slider's track is as wide as the page allows (about 110 px in a
+# column of 330 px, where a 60 px drag moved the stiffness explorer's load from 386 to 1201 lbf; issue 27).
+SLIDER_LAYOUT = {"width": "100%", "max_width": "100%"}
+COLUMN_MIN_WIDTH = "330px"
 
 
 def make_slider(cls, description, value, lo, hi, step, **kw):
@@ -132,6 +136,12 @@ def make_slider(cls, description, value, lo, hi, step, **kw):
         value=value, min=lo, max=hi, step=step, description=description, style=SLIDER_STYLE,
         layout=w.Layout(**SLIDER_LAYOUT), continuous_update=False, **kw,
     )
+
+
+def option_values(control) -> list:
+    """The values a choice control (a dropdown, toggle buttons) can take, whether its options are plain values or
+    ``(label, value)`` pairs (a dropdown that shows "mesh damping ratio" for ``mesh_damping_ratio``)."""
+    return [o[1] if isinstance(o, tuple) and len(o) == 2 else o for o in control.options]
 
 
 def speed_range_slider(value: tuple[float, float]) -> w.FloatRangeSlider:
@@ -144,11 +154,28 @@ def speed_range_slider(value: tuple[float, float]) -> w.FloatRangeSlider:
 
 # A redraw that took longer than this shows, the next time, that it is computing. [s]
 BUSY_SECONDS = 0.2
-BUSY_STATUS = "<span class='gearlib-computing' style='color:#555'>&#8987; computing&hellip; (the figure shows the previous values)</span>"
-BUSY_READOUT = "<p class='gearlib-computing' style='color:#555;margin:0'><i>computing&hellip;</i></p>"
-# While computing, the figure is dimmed: the class goes on the output, the rule comes with the status.
+# The status line above the figure always holds one line, so that it keeps its height whether the explorer
+# computes or not, and the figure below it does not move (issue 27: it moved by 28-112 px several times a
+# redraw when the line appeared and the readout was replaced by one "computing" line).
+STATUS_CLASS = "gearlib-status"
+STATUS_IDLE = f"<span class='{STATUS_CLASS}'>&nbsp;</span>"
+BUSY_STATUS = f"<span class='{STATUS_CLASS} gearlib-computing'>&#8987; computing&hellip; (the figure shows the previous values)</span>"
+# While computing, the figure is dimmed and the readout greyed (its content, and so its height, kept): the
+# classes go on the output and the readout, the rules are in EXPLORER_STYLE.
 BUSY_CLASS = "gearlib-busy"
-BUSY_STYLE = f"<style>.{BUSY_CLASS} {{opacity: 0.45; transition: opacity 0.1s}}</style>"
+BUSY_READOUT_CLASS = "gearlib-busy-readout"
+BUSY_STYLE = (f".{BUSY_CLASS} {{opacity: 0.45; transition: opacity 0.1s}}"
+              f".{BUSY_READOUT_CLASS} {{color: #777}}"
+              f".{STATUS_CLASS} {{display: block; white-space: nowrap; overflow: hidden; text-overflow: ellipsis}}"
+              ".gearlib-computing {color: #555}")
+"""The CSS rules of the busy state (part of :data:`EXPLORER_STYLE`)."""
+
+
+def status_html(text: str) -> str:
+    """The status line saying ``text`` (HTML), on one line like :data:`STATUS_IDLE` and :data:`BUSY_STATUS`."""
+    return f"<span class='{STATUS_CLASS} gearlib-computing'>&#8987; {text}</span>"
+
+
 # One explorer computes and draws at a time, in whichever thread: matplotlib's text and font caches
 # and warnings.catch_warnings are process-wide, and two solves would only share the cores.
 _COMPUTE_LOCK = threading.RLock()
@@ -197,6 +224,7 @@ EXPLORER_STYLE = (
     f".{RANGE_CLASS} .widget-readout {{min-width: 7.5em}}"
     # the readout table: a gap between each name and its value
     ".gearlib-readout td + td {padding-left: 1em}"
+    + BUSY_STYLE +
     "</style>"
 )
 """CSS every explorer carries (in JupyterLab and in the static book), in an HTML widget of its own."""
@@ -228,7 +256,8 @@ class Explorer:
     never pile up: while one runs, newer values wait, and only the latest is
     computed when it finishes.  An explorer that may take longer than
     :data:`BUSY_SECONDS` (``may_be_slow``, or its last redraw did) shows
-    "computing..." in its readout and above its dimmed figure meanwhile.
+    "computing..." above its dimmed figure and greys its readout meanwhile,
+    without changing the height of either (:meth:`_show_busy`).
 
     Attributes
     ----------
@@ -237,7 +266,8 @@ class Explorer:
     readout : ipywidgets.HTML
         Numbers for the current state, or the reason there is no result.
     status : ipywidgets.HTML
-        Above the figure: "computing..." while a redraw runs, else empty.
+        Above the figure: "computing..." while a redraw runs, else a blank
+        line of the same height (:data:`STATUS_IDLE`).
     figure : matplotlib.figure.Figure
         The figure, redrawn in place.
     axes : dict of matplotlib.axes.Axes
@@ -281,7 +311,7 @@ class Explorer:
         self.figure = figure
         plt.close(figure)  # shown through the Output widget only
         self.readout = w.HTML()
-        self.status = w.HTML()
+        self.status = w.HTML(STATUS_IDLE)
         self.output = w.Output()
         self.result = None
         self.message = ""
@@ -313,15 +343,18 @@ class Explorer:
 
     def _save_buttons(self) -> w.HBox:
         saved = w.HTML()
+        said = {}  # kind -> the last message about saving it: a PNG's confirmation stays when a CSV is saved after it
 
         def clicked(save, kind):
             def on_click(_button):
                 try:
                     path = save()
                 except OSError as exc:  # a read-only folder: say so, keep the explorer alive
-                    saved.value = f"<span style='color:#b00020'>could not save the {kind}: {html.escape(str(exc))}</span>"
+                    said[kind] = f"<span style='color:#b00020'>could not save the {kind}: {html.escape(str(exc))}</span>"
                 else:
-                    saved.value = f"saved the {kind} as <code>{html.escape(str(path))}</code>"
+                    said[kind] = f"saved the {kind} as <code>{html.escape(str(path))}</code>"
+                said[kind] = said.pop(kind)  # the latest last
+                saved.value = "<br>".join(said.values())
             return on_click
 
         png = w.Button(description="Save PNG", icon="image", tooltip="Save the figure as a PNG file beside the notebook")
@@ -528,7 +561,7 @@ class Explorer:
         with self._state_lock:
             if self._latest is not None:
                 return
-        self.status.value = f"<span class='gearlib-computing' style='color:#555'>&#8987; {self.refine_status}</span>"
+        self.status.value = status_html(self.refine_status)
         try:
             with _COMPUTE_LOCK:
                 refined, _ = self._refined(values, self.result)
@@ -538,7 +571,7 @@ class Explorer:
                     self.refinements += 1
                     self._show(refined, "", count=False)
         finally:
-            self.status.value = ""
+            self.status.value = STATUS_IDLE
 
     def _complete(self, values: dict) -> tuple:
         """:meth:`_attempt`, refined where :meth:`refine` gives more: what a frame of a static player shows."""
@@ -549,16 +582,19 @@ class Explorer:
         return result, message
 
     def _show_busy(self, busy: bool) -> None:
-        """Put up (or take down) the "computing..." status, readout line and dimmed figure."""
+        """Put up (or take down) the "computing..." status, the greyed readout and the dimmed figure.
+
+        Nothing changes size: the status line holds one line in both states
+        (:data:`STATUS_IDLE`, :data:`BUSY_STATUS`), and the readout keeps its
+        content, greyed by a class (:data:`BUSY_READOUT_CLASS`).
+        """
         if busy:
-            self.status.value = BUSY_STATUS + BUSY_STYLE
-            if not self.readout.value.startswith(BUSY_READOUT):
-                self.readout.value = BUSY_READOUT + self.readout.value
+            self.status.value = BUSY_STATUS
+            self.readout.add_class(BUSY_READOUT_CLASS)
             self.output.add_class(BUSY_CLASS)
         else:
-            self.status.value = ""
-            if self.readout.value.startswith(BUSY_READOUT):  # no new readout (an exception): strip the line
-                self.readout.value = self.readout.value[len(BUSY_READOUT):]
+            self.status.value = STATUS_IDLE
+            self.readout.remove_class(BUSY_READOUT_CLASS)
             self.output.remove_class(BUSY_CLASS)
 
     def _attempt(self, values: dict) -> tuple:
@@ -821,7 +857,13 @@ def _control_range(control) -> tuple[float, float]:
 
 
 def two_columns(explorer, left, right, extra_right=()):
-    """The explorer's controls in two columns of 340 px that wrap onto two rows where the page is narrower.
+    """The explorer's controls in two columns that share the width and wrap onto two rows where it is narrow.
+
+    Each column takes half the explorer's width, at least
+    :data:`COLUMN_MIN_WIDTH`; below twice that the columns stack, each the
+    whole width.  The sliders fill their column (:data:`SLIDER_LAYOUT`), so
+    their tracks grow with the page (about 110 px at the former fixed 340 px
+    columns; 300 px and more in a JupyterLab notebook 1280 px wide).
 
     Parameters
     ----------
@@ -836,7 +878,7 @@ def two_columns(explorer, left, right, extra_right=()):
     -------
     ipywidgets.HBox
     """
-    column = w.Layout(width="340px", max_width="100%")
+    column = w.Layout(flex="1 1 0", min_width=COLUMN_MIN_WIDTH, max_width="100%")
     c = explorer.controls
     return w.HBox(
         [w.VBox([c[k] for k in left], layout=column), w.VBox([c[k] for k in right] + list(extra_right), layout=column)],

@@ -87,11 +87,13 @@ class ComparisonExplorer(SweepingExplorer):
             self._drawing = figures.draw_comparison(self.axes["comparison"], sweep, ratings)
         else:
             self._drawing.update(sweep, ratings)
-        k = int(np.argmax(sweep.dynamic_factor))
-        rows = [("gearlib peak", f"DF {sweep.dynamic_factor[k]:.2f} at {sweep.speed_rpm[k]:.0f} rpm")]
+        # the peak of the solutions the gears settle on (a solution flagged not stable is not read out, issue 27)
+        factor = np.where(sweep.attracting, sweep.dynamic_factor, -np.inf)
+        k = int(np.argmax(factor))
+        rows = [("gearlib peak", f"DF {sweep.dynamic_factor[k]:.2f} at {sweep.speed_rpm[k]:.0f} rpm" if np.isfinite(factor[k]) else "none stable")]
         rows += [(label.split(" (")[0].split(",")[0], f"{ratio[k]:.2f} there") for label, ratio in figures.rating_curves(ratings).items()]
-        if rest is not None:
-            rows.append(("branch swept down", "<i>sweeping&hellip;</i>"))
+        # one row in every state, so that the readout keeps its height when the refinement comes
+        rows.append(("branch swept down", "<i>sweeping&hellip;</i>" if rest is not None else "included"))
         rows.append(self._solver_row(calls))
         body = "".join(f"<tr><td>{a}</td><td style='text-align:right'>{b}</td></tr>" for a, b in rows)
         return f"<table class='gearlib-readout'>{body}</table>"

@@ -102,11 +102,11 @@ class DynamicsExplorer(Explorer):
             self._drawing.update(responses, static, labels=labels)
         else:
             self._drawing = figures.draw_dynamic_load(self.axes["load"], responses, static, labels=labels, curves=self.curves)
-        searching = [("other stable solutions", "<i>looking&hellip;</i>")] if solutions is None else []
+        # one row for the other solutions whether they are sought, found or not: the readout keeps its height
+        found = ", ".join(f"DF {other.dynamic_factor:.3f}" for other, _ in others) or "none"
         rows = [
             ("dynamic factor", f"{response.dynamic_factor:.3f}"),
-            *[("other stable solution", f"DF {other.dynamic_factor:.3f}") for other, _ in others],
-            *searching,
+            ("other stable solutions", "<i>looking&hellip;</i>" if solutions is None else found),
             ("teeth separate", "yes" if response.separated else "no"),
             ("back flanks strike", "yes" if response.back_side_contact else "no"),
             ("solver", f"{response.method}, {response.iterations} period map(s)"),

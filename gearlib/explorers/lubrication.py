@@ -12,7 +12,11 @@ from .. import figures
 from ..geometry import INCH, GearPair, SpurGear
 from .base import SLIDER_LAYOUT, SLIDER_STYLE, Explorer, make_slider, notes_html, two_columns
 
-__all__ = ["LubricationExplorer", "lubrication_explorer"]
+FRICTION_MODEL_NAMES = {"buckingham": "Buckingham", "benedict-kelley": "Benedict-Kelley", "constant": "constant",
+                        "none": "none (frictionless)"}
+"""The friction models as the explorer's dropdown names them (the values are :data:`gearlib.lubrication.FRICTION_MODELS`)."""
+
+__all__ = ["FRICTION_MODEL_NAMES", "LubricationExplorer", "lubrication_explorer"]
 
 
 def _signed(value: float) -> str:
@@ -44,7 +48,7 @@ class LubricationExplorer(Explorer):
             "viscosity": w.FloatLogSlider(value=oil.viscosity * 1e3, base=10, min=0, max=np.log10(300), step=0.02, description="viscosity [mPa s]", readout_format=".3g", style=SLIDER_STYLE, layout=w.Layout(**SLIDER_LAYOUT), continuous_update=False),
             "pressure_viscosity": slider(w.FloatSlider, "alpha [1/GPa]", round(oil.pressure_viscosity * 1e9, 2), 5.0, 35.0, 0.5),
             "roughness": slider(w.FloatSlider, "roughness [µin AA]", 16.0, 2.0, 64.0, 1.0),
-            "model": w.Dropdown(options=FRICTION_MODELS, value="benedict-kelley", description="friction model", style=SLIDER_STYLE, layout=w.Layout(**SLIDER_LAYOUT)),
+            "model": w.Dropdown(options=[(FRICTION_MODEL_NAMES.get(m, m), m) for m in FRICTION_MODELS], value="benedict-kelley", description="friction model", style=SLIDER_STYLE, layout=w.Layout(**SLIDER_LAYOUT)),
         }
         figure = plt.figure(figsize=(9.5, 6.0))
         grid = figure.add_gridspec(2, 1, left=0.1, right=0.9, bottom=0.08, top=0.95, hspace=0.3)

@@ -100,7 +100,7 @@ class QuietGearsExplorer(Explorer):
             ("static TE, p-p", f"{cycle.transmission_error_peak_to_peak / micro:.0f} µin (none: {plain.transmission_error_peak_to_peak / micro:.0f})"),
             ("dynamic factor", f"{response.dynamic_factor:.3f} (from static)"),
             ("teeth separate", "yes" if response.separated else "no"),
-            ("relief", f"{relief.amount * 1e6:.1f} µm" if relief.amount else "none"),
+            ("relief", f"{relief.amount / micro:.0f} µin" if relief.amount else "none"),  # in the slider's unit
         ]
         body = "".join(f"<tr><td style='white-space:nowrap'>{a}</td><td style='text-align:right'>{b}</td></tr>" for a, b in rows)
         notes = "".join(f"<p style='color:#b00020;font-size:85%'>&#9888; {html.escape(n)}</p>" for n in result["notes"])

@@ -54,8 +54,10 @@ class StiffnessExplorer(Explorer):
             "tip_relief": slider(w.FloatSlider, "tip relief [µin]", 0.0, 0.0, 2000.0, 25.0),
             "spacing_error": slider(w.FloatSlider, "spacing error [µin]", 0.0, -1000.0, 1000.0, 25.0),
         }
-        figure = plt.figure(figsize=(9.5, 6.0))
-        grid = figure.add_gridspec(2, 1, left=0.1, right=0.98, bottom=0.08, top=0.97, hspace=0.08)
+        # 4.6 in tall (460 px live), not 6.0: with its controls, readout and buttons the explorer was 1060 px
+        # tall and did not fit a 900 px window (issue 27).
+        figure = plt.figure(figsize=(9.5, 4.6))
+        grid = figure.add_gridspec(2, 1, left=0.1, right=0.98, bottom=0.1, top=0.97, hspace=0.1)
         self.axes = {"stiffness": figure.add_subplot(grid[0])}
         self.axes["load"] = figure.add_subplot(grid[1], sharex=self.axes["stiffness"])
         self._drawing = None  # the figures.StiffnessDrawing, made at the first drawing

@@ -6,11 +6,13 @@ import warnings
 
 import ipywidgets as w
 import matplotlib.pyplot as plt
+import numpy as np
 
 from .. import figures
 from .base import SLIDER_LAYOUT, SLIDER_STYLE, SweepingExplorer, make_slider, speed_range_slider, two_columns
 
-__all__ = ["STUDY_SLIDERS", "study_base_value", "StudyExplorer", "study_explorer"]
+__all__ = ["STUDY_SLIDERS", "PEAK_TIE_TOLERANCE", "parameter_label", "readout_peaks", "study_base_value", "StudyExplorer",
+           "study_explorer"]
 
 
 STUDY_SLIDERS = {
@@ -22,6 +24,115 @@ STUDY_SLIDERS = {
     "shaft_stiffness": ("shaft stiffness [lb in/rad]", 1000.0, 50000.0, 1000.0, 4.4482216152605 * 0.0254),
     "diametral_pitch": ("diametral pitch [1/in]", 4.0, 16.0, 1.0, 1.0),
 }
+
+
+PEAK_TIE_TOLERANCE = 0.01
+"""Relative difference of two peaks' dynamic factors (then of their prominences) within which the readout
+takes them as tied and names by the next rule (:func:`readout_peaks`). [-]"""
+
+
+def parameter_label(parameter: str, value: float) -> str:
+    """A study parameter and its slider value as a reader says them: "mesh damping ratio 0.10", "load 1000 lbf".
+
+    Parameters
+    ----------
+    parameter : str
+        One of :data:`STUDY_SLIDERS`.
+    value : float
+        The slider's value, in the units of its description.
+    """
+    description = STUDY_SLIDERS[parameter][0]
+    name, _, unit = description.partition(" [")
+    unit = unit.rstrip("]")
+    step = STUDY_SLIDERS[parameter][3]
+    decimals = max(0, -int(np.floor(np.log10(step) + 1e-9)))  # the slider step's digits: 0.01 -> 2
+    number = f"{value:.{decimals}f}"
+    if name.endswith(" x"):  # a scale of the base case's value: "tooth stiffness × 1.50"
+        return f"{name[:-2]} × {number}"
+    return f"{name} {number}" + (f" {unit}" if unit else "")
+
+
+def _prominences(values: np.ndarray, indices) -> np.ndarray:
+    """The prominence of each maximum ``values[i]`` for ``i`` in ``indices`` (the definition of
+    :func:`gearlib.study.prominent_maxima`: the height above the higher of the lowest points between it and
+    the nearest higher sample on each side, or the end). [same as values]"""
+    out = []
+    for peak in indices:
+        higher_left = np.flatnonzero(values[:peak] > values[peak])
+        higher_right = np.flatnonzero(values[peak + 1:] > values[peak])
+        left = values[(higher_left[-1] + 1 if higher_left.size else 0):peak + 1].min()
+        right = values[peak:(peak + 1 + higher_right[0] if higher_right.size else values.size)].min()
+        out.append(values[peak] - max(left, right))
+    return np.array(out, dtype=float)
+
+
+def _first_of(candidates, height, prominence, speed, near, tolerance):
+    """The candidate (an index) with the largest height; within ``tolerance`` of it, the most prominent; within
+    ``tolerance`` of that, the nearest to the speed ``near``."""
+    top = max(height[k] for k in candidates)
+    tied = [k for k in candidates if height[k] >= top * (1 - tolerance)]
+    most = max(prominence[k] for k in tied)
+    tied = [k for k in tied if prominence[k] >= most * (1 - tolerance)]
+    return min(tied, key=lambda k: (abs(speed[k] - near), speed[k]))
+
+
+def readout_peaks(sweep, tolerance: float = PEAK_TIE_TOLERANCE, prominence: float = 0.02) -> dict:
+    """The main and the parametric resonance the study explorer's readout names, from what its figure draws.
+
+    Only the speeds whose envelope solution is what the gears settle on
+    (:attr:`gearlib.study.SweepResult.attracting`) count, in speed order:
+    the figure draws those, and a solution flagged not stable is not read
+    out (issue 27 found, on an earlier build, "parametric resonance 1250
+    rpm, DF 5.195" at a mesh damping ratio of 0.01: a swept-down value
+    flagged not stable that the figure hides, beside curves near 2.2).  The peaks are their
+    local maxima of at least ``prominence`` (:func:`gearlib.study.prominent_maxima`).
+    The main resonance is the highest, the parametric the highest of the
+    others between 0.3 and 0.7 of its speed (as
+    :func:`gearlib.study.find_resonance_peaks`, report §III.3.1).  Peaks
+    whose dynamic factors lie within ``tolerance`` (relative) are a tie,
+    decided by the larger prominence, then (prominences within
+    ``tolerance``) by the speed nearest to half the main resonance's (for
+    the main one, the lower speed): so the name does not flip between two
+    nearly equal peaks when the speed grid moves (two peaks 0.002 apart
+    took turns as the parametric resonance, 2960 and 1464 rpm, as the upper
+    speed moved by 100 rpm).
+
+    Parameters
+    ----------
+    sweep : gearlib.study.SweepResult
+        The sweep drawn.
+    tolerance : float
+        Relative tie tolerance. [-]
+    prominence : float
+        Least prominence of a peak. [-]
+
+    Returns
+    -------
+    dict
+        ``{"main": Peak or None, "parametric": Peak or None}``
+        (:class:`gearlib.study.Peak`).
+    """
+    from ..study import Peak, prominent_maxima
+
+    keep = np.asarray(sweep.attracting, dtype=bool) & np.isfinite(sweep.dynamic_factor)
+    order = np.argsort(sweep.speed_rpm[keep], kind="stable")
+    speed, height = sweep.speed_rpm[keep][order], sweep.dynamic_factor[keep][order]
+    found = {"main": None, "parametric": None}
+    if speed.size < 3:
+        return found
+    padded = np.concatenate([[-np.inf], height, [-np.inf]])
+    maxima = prominent_maxima(padded, prominence)
+    if maxima.size == 0:
+        return found
+    prominences = dict(zip((maxima - 1).tolist(), _prominences(padded, maxima)))
+    candidates = list(prominences)
+    main = _first_of(candidates, height, prominences, speed, -np.inf, tolerance)
+    found["main"] = Peak(float(speed[main]), float(height[main]), "main")
+    window = [k for k in candidates if k != main and 0.3 <= speed[k] / speed[main] <= 0.7]
+    if window:
+        k = _first_of(window, height, prominences, speed, 0.5 * speed[main], tolerance)
+        found["parametric"] = Peak(float(speed[k]), float(height[k]), "parametric")
+    return found
 
 
 def study_base_value(case, parameter: str) -> float:
@@ -82,7 +193,9 @@ class StudyExplorer(SweepingExplorer):
         self._init_sweeps(points)
         self.controls = {
             "speeds": speed_range_slider((1000.0, 14000.0)),
-            "parameter": w.Dropdown(options=PARAMETERS, value="mesh_damping_ratio", description="parameter", style=SLIDER_STYLE, layout=w.Layout(**SLIDER_LAYOUT)),
+            # named as a reader says them ("mesh damping ratio"); the value is the parameter's name in gearlib.study
+            "parameter": w.Dropdown(options=[(STUDY_SLIDERS[p][0].partition(" [")[0].removesuffix(" x"), p) for p in PARAMETERS],
+                                    value="mesh_damping_ratio", description="parameter", style=SLIDER_STYLE, layout=w.Layout(**SLIDER_LAYOUT)),
             # The range of the starting parameter, at the base case's value, as react sets them for any parameter
             # (issue 15: it started at 0.05 while the base case's damping is 0.10).
             "value": make_slider(w.FloatSlider, STUDY_SLIDERS["mesh_damping_ratio"][0], self.base_slider_value("mesh_damping_ratio"),
@@ -128,7 +241,7 @@ class StudyExplorer(SweepingExplorer):
         self.solver_calls = []
         speeds = self._speeds(v)
         parameter, value = v["parameter"], v["value"]
-        label = f"{parameter} = {value:g}"
+        label = parameter_label(parameter, value)
         with warnings.catch_warnings():
             warnings.simplefilter("ignore")
             base, base_rest = self._staged_sweep(("base case",), self.case.gear_system, speeds, "base case")
@@ -171,10 +284,13 @@ class StudyExplorer(SweepingExplorer):
         ax.set_yscale("linear")
         figures.dynamic_factor_scale(ax, [base.dynamic_factor, sweep.dynamic_factor])
         self._drawing[2].update()
-        rows = [(p.kind + " resonance", f"{p.speed_rpm:.0f} rpm, DF {p.dynamic_factor:.3f}") for p in sweep.peaks if p.kind != "other"]
-        rows += [("two solutions", f"{low:.0f}-{high:.0f} rpm") for low, high in sweep.bands]
-        if rest is not None:
-            rows.append(("branch swept down", "<i>sweeping&hellip;</i>"))
+        # The same rows in every state (the quick result, the refined one, while computing), so that the readout
+        # keeps its height and the figure below it does not move: one row for the bands, one for the sweep down.
+        peaks = readout_peaks(sweep)
+        rows = [(f"{kind} resonance", "none found" if p is None else f"{p.speed_rpm:.0f} rpm, DF {p.dynamic_factor:.3f}")
+                for kind, p in peaks.items()]
+        bands = ", ".join(f"{low:.0f}-{high:.0f}" for low, high in sweep.bands)
+        rows.append(("two solutions", "<i>sweeping down&hellip;</i>" if rest is not None else (f"{bands} rpm" if bands else "none")))
         rows.append(("speeds solved", f"{sweep.speed_rpm.size}{' x 2 directions' if sweep.direction == 'both' else ''} ({int((~sweep.converged).sum())} not converged)"))
         rows.append(self._solver_row(calls))
         body = "".join(f"<tr><td>{a}</td><td style='text-align:right'>{b}</td></tr>" for a, b in rows)
