@@ -13,8 +13,9 @@ One module per chapter holds its explorer and its builder:
 :mod:`~gearlib.explorers.comparison` and :mod:`~gearlib.explorers.quiet`
 (``quiet_gears_explorer``).  They share :mod:`~gearlib.explorers.base`
 (the :class:`Explorer` base class, threading and busy state, the memo of
-speed sweeps) and :mod:`~gearlib.explorers.rendering` (the Agg canvas, the
-PNG encoder, the static players).  Every public name is importable from
+speed sweeps), :mod:`~gearlib.explorers.controls` (the sliders and the
+columns they fill) and :mod:`~gearlib.explorers.rendering` (the Agg canvas,
+the PNG encoder, the static players).  Every public name is importable from
 this package.
 
 Redraws stay live (issue 13): a change from the browser is computed in a
