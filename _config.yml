@@ -33,13 +33,16 @@ launch_buttons:
   thebe: false            # no live kernel from the static pages
 
 repository:
-  # The project's repository: every page's repository button links to it, and "Run it live"
-  # (book/live.md, through book/_ext/repository_url.py) tells readers to clone it.
-  # A teacher who publishes a copy sets the copy's address here.
-  url: "https://github.com/gearlib/gearlib"
+  # The project names no public repository, so no address is set (none is made up).
+  # A teacher who publishes a copy sets the copy's address here, e.g.
+  #   url: "https://example.org/your/copy"
+  # and book/_ext/repository_url.py then turns on the repository button of every page and
+  # "Run it live" (book/live.md) tells readers to clone it; without one, that page says how to
+  # run the notebooks from the copy the reader has (make lab).
+  url: ""
   branch: main
 html:
-  use_repository_button: true
+  # use_repository_button: set by book/_ext/repository_url.py (on when repository: url is set)
   use_issues_button: false
   use_edit_page_button: false
 
@@ -99,6 +102,7 @@ sphinx:
       - static-widgets.js         # the explorers' controls inactive in the static book (see the file)
     html_css_files:               # on every page
       - book.css                  # wide equations, tables and code scroll, with a visible bar (see the file)
+      - [print.css, {media: print}]   # printing a page: no sidebars, equations whole, solutions unfolded (see the file)
     mathjax_path: mathjax/tex-mml-chtml.js
     mathjax3_config:              # also $...$, as in JupyterLab, for LaTeX in widget labels
       tex:

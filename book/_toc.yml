@@ -14,7 +14,11 @@ chapters:
   - file: notebooks/07_discussion
   - file: notebooks/08_quiet_gears
   - file: book/figures
+  - file: book/players
   - file: book/notation
+  - file: book/glossary
   - file: book/errata
   - file: book/bibliography
   - file: book/api
+  - file: book/changelog
+  - file: book/license
