@@ -100,6 +100,7 @@ sphinx:
     html_js_files:                # on every page
       - sidebar-toggles.js        # the sidebar buttons (see the file)
       - static-widgets.js         # the explorers' controls inactive in the static book (see the file)
+      - print.js                  # printing: wide equations scaled to the column, hidden code cells open (see the file)
     html_css_files:               # on every page
       - book.css                  # wide equations, tables and code scroll, with a visible bar (see the file)
       - [print.css, {media: print}]   # printing a page: no sidebars, equations whole, solutions unfolded (see the file)

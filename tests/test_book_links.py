@@ -280,20 +280,26 @@ def test_run_it_live_describes_every_explorer():
     live = (ROOT / "book" / "live.md").read_text(encoding="utf-8")
     builders = [name for name in dir(explorers) if name.endswith("_explorer") and callable(getattr(explorers, name))]
     assert builders and all(f"`{name}()`" in live for name in builders), [n for n in builders if f"`{n}()`" not in live]
-    assert "{{ repository_url }}" in live and "make lab" in live
+    assert "{{ repository_url }}" in live and "make lab" in live  # both cases: tests/test_book_course.py
 
 
 def test_run_it_live_shows_the_configured_repository(book):
-    """The address in _config.yml reaches the page, its code block included (book/_ext/repository_url.py)."""
+    """The address in _config.yml, when one is set, reaches the page, its code block included; without one
+    (as committed: the project names none), the page gives no address and says how to run the copy the
+    reader has (book/_ext/repository_url.py; both cases are checked on the page's source in
+    tests/test_book_course.py)."""
     import html as html_module
 
     import yaml
 
-    url = yaml.safe_load((ROOT / "_config.yml").read_text(encoding="utf-8"))["repository"]["url"]
+    url = yaml.safe_load((ROOT / "_config.yml").read_text(encoding="utf-8"))["repository"].get("url") or ""
     source = (book.html / "book" / "live.html").read_text(encoding="utf-8")
     article = source[source.index("<article"):source.index("</article>")]
     page = html_module.unescape(re.sub(r"<[^>]+>", "", article))
-    assert url and f"git clone {url} gearlib" in page
+    if url:
+        assert f"git clone {url} gearlib" in page
+    else:
+        assert "git clone" not in page and "make lab" in page and not re.search(r"https?://", page), page[:2000]
     assert "{{" not in page, "a placeholder was left in the page"
 
 

@@ -94,6 +94,7 @@ FIGURES = {
     "figure_dynamic_factor": lambda i: gf.figure_dynamic_factor(i["sweep"], i["system"].modal().critical_speeds),
     "figure_dynamic_factor compared": lambda i: gf.figure_dynamic_factor(i["sweep"], label="a", compare={"b": (i["sweep"], [])}),
     "figure_response_surface": lambda i: gf.figure_response_surface(i["sweep"]),
+    "figure_jump_sketch": lambda i: gf.figure_jump_sketch(i["sweep"]),
     "figure_response_contour": lambda i: gf.figure_response_contour(i["sweep"]),
     "figure_parameter_effect": lambda i: gf.figure_parameter_effect({0.05: i["sweep"], 0.1: i["sweep"]}, "mesh damping ratio", "III.8", "effect of damping"),
     "figure_comparison": lambda i: gf.figure_comparison(i["sweep"], i["ratings"]),

@@ -34,7 +34,8 @@ from .lubrication import (REGIME_COLORS, MODEL_COLORS, along_path, draw_regimes,
 from .dynamics import (figure_model_schematic, figure_flow_chart, figure_mode_shapes, draw_dynamic_load, DynamicLoadDrawing, along_path_static,
                        figure_dynamic_load)
 from .study import (BranchesDrawing, draw_branches, figure_dynamic_factor, figure_response_surface, figure_response_contour, LOG_SCALE_RATIO,
-                    dynamic_factor_scale, figure_parameter_effect, draw_load_effect, figure_load_effect)
+                    dynamic_factor_scale, figure_parameter_effect, draw_load_effect, figure_load_effect, JumpBand, jump_band,
+                    figure_jump_sketch)
 from .comparison import RATING_STYLES, ComparisonDrawing, draw_comparison, figure_comparison, rating_curves
 from .quiet import (draw_profile_deviations, draw_pair_separation, figure_quiet_modification, figure_harris_map,
                     figure_relief_dynamic_factor, figure_best_relief, figure_contact_ratio_static, figure_contact_ratio_dynamic,
@@ -118,6 +119,9 @@ __all__ = [
     "figure_parameter_effect",
     "draw_load_effect",
     "figure_load_effect",
+    "JumpBand",
+    "jump_band",
+    "figure_jump_sketch",
     "rating_curves",
     "RATING_STYLES",
     "ComparisonDrawing",

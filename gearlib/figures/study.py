@@ -11,7 +11,8 @@ from .style import FONT_SMALL, ZONE_COLORS
 
 __all__ = [
     "BranchesDrawing", "draw_branches", "figure_dynamic_factor", "figure_response_surface", "figure_response_contour",
-    "LOG_SCALE_RATIO", "dynamic_factor_scale", "figure_parameter_effect", "draw_load_effect", "figure_load_effect"
+    "LOG_SCALE_RATIO", "dynamic_factor_scale", "figure_parameter_effect", "draw_load_effect", "figure_load_effect",
+    "JumpBand", "jump_band", "figure_jump_sketch"
 ]
 
 class BranchesDrawing:
@@ -349,4 +350,115 @@ def figure_load_effect(loads: dict, speeds_rpm, with_speed_panel: bool = True) -
         ax_speed.set_title("the same sweeps against speed (dotted: the speeds at left)", fontsize=10)
         ax_speed.legend(fontsize=FONT_SMALL, loc="upper right", title="transmitted load", title_fontsize=FONT_SMALL)
     fig.suptitle("Figure III.7 (reproduced): effect of the applied load on the dynamic load", fontsize=11)
+    return fig
+
+
+class JumpBand:
+    """The band of speeds where a two-way sweep's runs up and down end on different solutions, and its two jumps.
+
+    Attributes
+    ----------
+    low, high : float
+        The lowest and highest speed of the sweep inside the band. [rpm]
+    jump_up, jump_down : gearlib.study.Jump or None
+        The run-up's jump at the band's top and the run-down's at its bottom
+        (None where the band reaches the end of the speed range).
+    """
+
+    def __init__(self, low, high, jump_up, jump_down):
+        self.low, self.high, self.jump_up, self.jump_down = float(low), float(high), jump_up, jump_down
+
+
+def jump_band(sweep) -> JumpBand:
+    """The band of :attr:`~gearlib.study.SweepResult.runs_differ` where the two runs differ most, with its jumps.
+
+    Parameters
+    ----------
+    sweep : gearlib.study.SweepResult
+        A two-way sweep (``direction="both"``).
+
+    Returns
+    -------
+    JumpBand
+
+    Raises
+    ------
+    ValueError
+        If the sweep is one-way or its runs up and down never differ.
+    """
+    if sweep.up is None or sweep.down is None:
+        raise ValueError("jump_band needs a two-way sweep (speed_sweep(..., direction='both'))")
+    order = np.argsort(sweep.speed_rpm, kind="stable")
+    speed, differ = sweep.speed_rpm[order], sweep.runs_differ[order]
+    gap = np.abs(sweep.down.dynamic_factor[order] - sweep.up.dynamic_factor[order])
+    if not differ.any():
+        raise ValueError("the runs up and down end on the same solution at every speed: no jump to draw")
+    bands, k = [], 0
+    while k < speed.size:
+        if differ[k]:
+            first = k
+            while k + 1 < speed.size and differ[k + 1]:
+                k += 1
+            bands.append((first, k))
+        k += 1
+    first, last = max(bands, key=lambda band: gap[band[0]:band[1] + 1].max())
+    low, high = speed[first], speed[last]
+    up = [j for j in sweep.jumps if j.direction == "up" and j.bracket_rpm[0] == high]
+    down = [j for j in sweep.jumps if j.direction == "down" and j.bracket_rpm[0] == low]
+    return JumpBand(low, high, up[0] if up else None, down[0] if down else None)
+
+
+def figure_jump_sketch(sweep, margin: float = 0.4) -> Figure:
+    """A sketch of the jump phenomenon: the runs up and down of a two-way sweep near its widest band, with the jumps.
+
+    Around the band of :func:`jump_band` (widened by ``margin`` of its width
+    on each side), the branch swept up is drawn solid and the branch swept
+    down dashed, each with its points; the unstable orbits between the folds
+    (where the sweep traced them) dashed grey; the band shaded; and each
+    jump an arrow labelled with the run that takes it.
+
+    Parameters
+    ----------
+    sweep : gearlib.study.SweepResult
+        A two-way sweep.
+    margin : float
+        How far the view extends beyond the band on each side, as a fraction of the band's width. [-]
+    """
+    band = jump_band(sweep)
+    step = float(np.median(np.diff(np.sort(sweep.speed_rpm))))
+    width = max(band.high - band.low, step)
+    lo, hi = band.low - margin * width - step, band.high + margin * width + step
+    order = np.argsort(sweep.speed_rpm, kind="stable")
+    speed = sweep.speed_rpm[order]
+    view = (speed >= lo) & (speed <= hi)
+    up, down = sweep.up.dynamic_factor[order], sweep.down.dynamic_factor[order]
+    fig, ax = plt.subplots(figsize=(6.4, 3.8), layout="constrained")
+    ax.axvspan(band.low, band.high, color="0.92", zorder=0, label="two stable solutions")
+    ax.plot(speed[view], up[view], "-o", color="C0", ms=3, lw=1.8, label="swept up (run-up)")
+    ax.plot(speed[view], np.where(sweep.runs_differ[order], down, np.nan)[view], "--o", color="C1", ms=3, lw=1.8,
+            label="swept down (run-down)")
+    pieces = [(s, f) for s, f, _stable in sweep.unstable]
+    if pieces:
+        s, f = joined(pieces)
+        s, f = np.asarray(s, float), np.asarray(f, float)
+        inside = (s >= lo) & (s <= hi) | np.isnan(s)
+        ax.plot(s[inside], f[inside], color="0.45", lw=1.2, ls=(0, (4, 3)), label="unstable orbits (between the folds)")
+    for jump, color, text in ((band.jump_up, "C0", "run-up jumps up"), (band.jump_down, "C1", "run-down falls back")):
+        if jump is None:
+            continue
+        x = jump.bracket_rpm[0]
+        ax.annotate("", xy=(x, jump.dynamic_factor_after), xytext=(x, jump.dynamic_factor_before),
+                    arrowprops=dict(arrowstyle="-|>", color=color, lw=1.6, shrinkA=0, shrinkB=0))
+        if jump.direction == "up":  # below the arrow's foot, under the branch swept up (the free part of the band)
+            where, offset, va = jump.dynamic_factor_before, (-6, -12), "top"
+        else:  # to the left of the arrow, above the branch swept up (nothing is drawn there before the band)
+            where, offset, va = 0.5 * (jump.dynamic_factor_before + jump.dynamic_factor_after), (-6, 0), "center"
+        ax.annotate(f"{text}\nat {x:.0f} rpm", (x, where), xytext=offset, textcoords="offset points", fontsize=FONT_SMALL,
+                    ha="right", va=va, color=color)
+    ax.set_xlim(lo, hi)
+    ax.set_ylim(bottom=0, top=1.15 * float(np.nanmax(np.concatenate([up[view], down[view]]))))
+    ax.set_xlabel("pinion speed [rpm]")
+    ax.set_ylabel("dynamic factor [-]")
+    ax.legend(fontsize=FONT_SMALL, loc="upper right")
+    ax.set_title("The jump phenomenon: two stable solutions and the jumps between them", fontsize=10)
     return fig
