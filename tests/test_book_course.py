@@ -128,7 +128,7 @@ def test_a_linked_term_is_linked_where_the_chapter_first_uses_it():
 def test_the_glossary_is_built_and_the_chapters_link_to_it(book):
     page = (book.html / "book" / "glossary.html").read_text(encoding="utf-8")
     for term in REQUIRED_TERMS:
-        anchor = "term-" + re.sub(r"[^a-z0-9]+", "-", term.lower()).strip("-")
+        anchor = "term-" + re.sub(r"[^A-Za-z0-9]+", "-", term).strip("-")
         assert f'id="{anchor}"' in page, f"the built glossary has no entry {anchor}"
     for path in NOTEBOOKS:
         chapter = (book.html / "notebooks" / f"{path.stem}.html").read_text(encoding="utf-8")
