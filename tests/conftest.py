@@ -18,11 +18,14 @@ tests come last.
 """
 
 import fcntl
+import functools
+import http.server
 import json
 import os
 import shutil
 import subprocess
 import sys
+import threading
 import time
 from dataclasses import dataclass
 from pathlib import Path
@@ -236,3 +239,59 @@ def load_benchmark(name: str):
     sys.modules[name] = module
     spec.loader.exec_module(module)
     return module
+
+
+# --- the browser and the served book, for every module that opens pages (test_book, test_book_print, ...) -----
+# One session fixture each: a second sync_playwright in the same process fails ("Sync API inside the asyncio loop"),
+# which a fixture imported into another test module would start.
+
+try:
+    from playwright.sync_api import sync_playwright
+except ImportError:  # the browser tests then skip, or fail with CI=true
+    sync_playwright = None
+
+CHROMIUM = Path("/usr/bin/chromium")
+CHROMIUM_ARGS = [
+    "--no-sandbox",
+    "--headless",
+    "--disable-gpu",
+    "--disable-background-networking",
+    "--disable-component-update",
+    "--disable-sync",
+    "--no-first-run",
+]
+
+
+def _skip_or_fail(reason):
+    if os.environ.get("CI", "").lower() == "true":
+        pytest.fail(f"{reason}. CI=true: the browser test must run in CI, not be skipped.", pytrace=False)
+    pytest.skip(f"{reason}; the browser test is SKIPPED (it would fail with CI=true)")
+
+
+@pytest.fixture(scope="session")
+def chromium():
+    if not CHROMIUM.exists():
+        _skip_or_fail(f"{CHROMIUM} is missing (install it with `apt-get install chromium`, or run `make test` as root)")
+    if sync_playwright is None:
+        _skip_or_fail("the playwright package is not installed (it is in requirements.txt)")
+    with sync_playwright() as playwright:
+        # Headless Chromium hides scroll bars unless told not to; the layout test checks they are drawn.
+        browser = playwright.chromium.launch(executable_path=str(CHROMIUM), args=CHROMIUM_ARGS, ignore_default_args=["--hide-scrollbars"])
+        yield browser
+        browser.close()
+
+
+class _QuietHandler(http.server.SimpleHTTPRequestHandler):
+    def log_message(self, *args):
+        pass
+
+
+@pytest.fixture(scope="session")
+def served_book(book):
+    """The built book over HTTP on 127.0.0.1, on a free port."""
+    handler = functools.partial(_QuietHandler, directory=str(book.html))
+    server = http.server.ThreadingHTTPServer(("127.0.0.1", 0), handler)
+    threading.Thread(target=server.serve_forever, daemon=True).start()
+    yield f"http://127.0.0.1:{server.server_address[1]}/"
+    server.shutdown()
+    server.server_close()

@@ -9,13 +9,9 @@ picture changes, and saves a screenshot of each page under
 _build/screenshots/.
 """
 
-import functools
-import http.server
 import importlib
 import json
-import os
 import re
-import threading
 from html.parser import HTMLParser
 from pathlib import Path
 from urllib.parse import urlparse
@@ -184,16 +180,7 @@ def test_no_page_loads_scripts_or_styles_from_the_network(book):
 
 # --- in a browser, offline ----------------------------------------------------
 
-CHROMIUM = Path("/usr/bin/chromium")
-CHROMIUM_ARGS = [
-    "--no-sandbox",
-    "--headless",
-    "--disable-gpu",
-    "--disable-background-networking",
-    "--disable-component-update",
-    "--disable-sync",
-    "--no-first-run",
-]
+
 SCREENSHOTS = BUILD / "screenshots"
 
 # The toc's pages, plus Sphinx's search and index pages, which have their own
@@ -332,41 +319,6 @@ def move_players(page) -> list:
             "picture_changed": last_png != first_png, "back_to_first": back == player["src"],
         })
     return moved
-
-
-def _skip_or_fail(reason):
-    if os.environ.get("CI", "").lower() == "true":
-        pytest.fail(f"{reason}. CI=true: the browser test must run in CI, not be skipped.", pytrace=False)
-    pytest.skip(f"{reason}; the browser test is SKIPPED (it would fail with CI=true)")
-
-
-@pytest.fixture(scope="session")
-def chromium():
-    if not CHROMIUM.exists():
-        _skip_or_fail(f"{CHROMIUM} is missing (install it with `apt-get install chromium`, or run `make test` as root)")
-    if sync_playwright is None:
-        _skip_or_fail("the playwright package is not installed (it is in requirements.txt)")
-    with sync_playwright() as playwright:
-        # Headless Chromium hides scroll bars unless told not to; the layout test checks they are drawn.
-        browser = playwright.chromium.launch(executable_path=str(CHROMIUM), args=CHROMIUM_ARGS, ignore_default_args=["--hide-scrollbars"])
-        yield browser
-        browser.close()
-
-
-class _QuietHandler(http.server.SimpleHTTPRequestHandler):
-    def log_message(self, *args):
-        pass
-
-
-@pytest.fixture(scope="session")
-def served_book(book):
-    """The built book over HTTP on 127.0.0.1, on a free port."""
-    handler = functools.partial(_QuietHandler, directory=str(book.html))
-    server = http.server.ThreadingHTTPServer(("127.0.0.1", 0), handler)
-    threading.Thread(target=server.serve_forever, daemon=True).start()
-    yield f"http://127.0.0.1:{server.server_address[1]}/"
-    server.shutdown()
-    server.server_close()
 
 
 def test_browser_test_covers_every_built_page(book):

@@ -15,7 +15,6 @@ import re
 
 import pytest
 
-from test_book import CHROMIUM_ARGS, chromium, served_book  # noqa: F401  (fixtures)
 
 CHAPTER = "notebooks/02_stiffness.html"
 PAPER_WIDTH = 718  # px

@@ -19,7 +19,9 @@ SLIDER_STYLE = {"description_width": "145px"}
 # A control fills its column (two_columns): the columns share the width the explorer has, at least COLUMN_MIN_WIDTH
 # each, and wrap onto two rows below that, so a slider's track is as wide as the page allows (about 110 px in a
 # column of 330 px, where a 60 px drag moved the stiffness explorer's load from 386 to 1201 lbf; issue 27).
-SLIDER_LAYOUT = {"width": "100%", "max_width": "100%"}
+# No side margins: ipywidgets' default 2 px on each side put a slider of the column's whole width 2 px past the
+# explorer's right edge (its value cut off in the book's browser test).
+SLIDER_LAYOUT = {"width": "100%", "max_width": "100%", "margin": "2px 0px"}
 COLUMN_MIN_WIDTH = "330px"
 
 
