@@ -166,3 +166,85 @@ def test_the_old_modules_still_give_every_name_and_warn(old, new, monkeypatch):
     package = importlib.import_module(new)
     assert list(module.__all__) == list(package.__all__)
     assert all(getattr(module, name) is getattr(package, name) for name in package.__all__)
+
+
+# --- legibility (issue 27): legends off the data, labels inside the picture, bands not piled up ---------
+
+
+def test_comparison_legend_does_not_cover_the_simulation(inputs):
+    """Figure III.12: the legend covered the simulation's peak (issue 27: near 4700 rpm, a dynamic factor near 6,
+    under the legend's box in the upper left). No point of gearlib's curve, the peak first, may lie inside the legend."""
+    figure = gf.figure_comparison(inputs["sweep"], inputs["ratings"])
+    try:
+        figure.canvas.draw()
+        ax = figure.axes[0]
+        box = ax.get_legend().get_window_extent()
+        sweep = inputs["sweep"]
+        peak = int(np.nanargmax(sweep.dynamic_factor))
+        x, y = ax.transData.transform((sweep.speed_rpm[peak], sweep.dynamic_factor[peak]))
+        assert not box.contains(x, y), f"the legend {box.bounds} covers the peak at ({x:.0f}, {y:.0f}) px"
+        points = ax.transData.transform(np.column_stack([sweep.speed_rpm, sweep.dynamic_factor]))
+        inside = [(round(px), round(py)) for px, py in points if box.contains(px, py)]
+        assert not inside, f"the legend covers {len(inside)} points of the simulation's curve: {inside[:5]}"
+    finally:
+        plt.close(figure)
+
+
+@pytest.mark.parametrize("name", ["figure_response_surface", "figure_response_contour", "figure_comparison", "figure_dynamic_factor"])
+def test_every_axis_label_lies_inside_the_figure(inputs, name):
+    """Figure III.5's y and z labels ran off the picture (issue 27: under a constrained layout its 3-D panel filled
+    the figure, and the tight crop the book saves cut the z label): every axis label of every panel (the colour
+    bar's too) must lie inside the figure's box and inside its tight box."""
+    figure = FIGURES[name](inputs)
+    try:
+        figure.canvas.draw()
+        renderer = figure.canvas.get_renderer()
+        # the book saves each figure with bbox_inches="tight" (matplotlib-inline's default): that box too
+        tight = figure.get_tightbbox(renderer).transformed(figure.dpi_scale_trans)
+        outside = []
+        for ax in figure.axes:
+            for axis in (getattr(ax, a) for a in ("xaxis", "yaxis", "zaxis") if hasattr(ax, a)):
+                label = axis.label
+                if label.get_visible() and label.get_text().strip():
+                    box = label.get_window_extent(renderer)
+                    if (box.x0 < max(0, tight.x0) or box.y0 < max(0, tight.y0)
+                            or box.x1 > min(figure.bbox.x1, tight.x1) or box.y1 > min(figure.bbox.y1, tight.y1)):
+                        outside.append(f"{label.get_text()!r} at {tuple(round(v) for v in box.extents)}")
+        assert not outside, f"{name}: labels outside the figure {figure.bbox.bounds}: {outside}"
+    finally:
+        plt.close(figure)
+
+
+def test_response_map_has_a_few_bands_and_a_colour_bar(inputs):
+    """Figure III.6: twelve line contours piled up at the jump between the branches (issue 27). The map is filled,
+    with a colour bar; its band edges are at least a tenth of the surface's range apart, and none lies on the
+    static level (a ratio of 1), about which the load ripples at every low speed."""
+    from matplotlib.contour import ContourSet
+
+    sweep = inputs["sweep"]
+    ratio = sweep.dynamic_load / sweep.static_load
+    figure = gf.figure_response_contour(sweep, inputs["pair"])
+    try:
+        sets = [c for c in figure.axes[0].get_children() if isinstance(c, ContourSet)]
+        maps = [c for c in sets if c.filled and len(c.levels) > 2]
+        assert len(maps) == 1, f"{len(maps)} filled maps"
+        levels = np.asarray(maps[0].levels)
+        span = float(np.nanmax(ratio) - np.nanmin(ratio))
+        assert np.diff(levels).min() >= span / 10, f"band edges {levels} closer than a tenth of the range {span:.2f}"
+        assert levels[0] <= np.nanmin(ratio) and levels[-1] >= np.nanmax(ratio)
+        assert np.abs(levels - 1.0).min() > 0.1 * np.diff(levels).min(), f"an edge at the static level: {levels}"
+        lines = [c for c in sets if not c.filled]
+        assert all(len(c.levels) <= 1 for c in lines), "line contours of the response: they pile up at the jump"
+        bars = [ax for ax in figure.axes[1:] if "dynamic load / static load" in ax.get_ylabel()]
+        assert bars, "no colour bar labelled with the ratio"
+    finally:
+        plt.close(figure)
+
+
+@pytest.mark.parametrize("low, high, bands", [(-0.57, 5.92, 8), (0.9, 1.1, 8), (0.0, 40.0, 8), (1.0, 3.0, 5)])
+def test_response_levels_cover_the_range_in_round_bands(low, high, bands):
+    levels = gf.response_levels(np.array([low, high]), bands)
+    width = np.diff(levels)
+    assert np.allclose(width, width[0]) and len(levels) - 1 <= bands + 1
+    assert levels[0] <= low and levels[-1] >= high
+    assert np.allclose(levels / width[0] % 1, 0.5), f"edges not halfway between multiples of the width: {levels}"

@@ -33,7 +33,8 @@ from .lubrication import (REGIME_COLORS, MODEL_COLORS, along_path, draw_regimes,
                           FrictionDrawing, FilmDrawing)
 from .dynamics import (figure_model_schematic, figure_flow_chart, figure_mode_shapes, draw_dynamic_load, DynamicLoadDrawing, along_path_static,
                        figure_dynamic_load)
-from .study import (BranchesDrawing, draw_branches, figure_dynamic_factor, figure_response_surface, figure_response_contour, LOG_SCALE_RATIO,
+from .study import (BranchesDrawing, draw_branches, figure_dynamic_factor, figure_response_surface, response_levels, figure_response_contour,
+                    LOG_SCALE_RATIO,
                     dynamic_factor_scale, figure_parameter_effect, draw_load_effect, figure_load_effect)
 from .comparison import RATING_STYLES, ComparisonDrawing, draw_comparison, figure_comparison, rating_curves
 from .quiet import (draw_profile_deviations, draw_pair_separation, figure_quiet_modification, figure_harris_map,
@@ -112,6 +113,7 @@ __all__ = [
     "draw_branches",
     "figure_dynamic_factor",
     "figure_response_surface",
+    "response_levels",
     "figure_response_contour",
     "LOG_SCALE_RATIO",
     "dynamic_factor_scale",

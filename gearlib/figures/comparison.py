@@ -43,6 +43,10 @@ class ComparisonDrawing:
         Target panel.
     ratings, digitized : int
         Formulas and digitized curves to make curves for at once.
+    legend : dict or None
+        Options of the panel's legend (:meth:`matplotlib.axes.Axes.legend`); default upper left,
+        inside the panel (the explorer's).  :func:`figure_comparison` puts it below the panel,
+        where it cannot cover the simulation's peak.
 
     Attributes
     ----------
@@ -51,10 +55,10 @@ class ComparisonDrawing:
     rating_lines, digitized_lines : list of matplotlib.lines.Line2D
         The formulas' curves and the digitized markers.
     legend : LegendInPlace
-        The panel's legend (upper left).
+        The panel's legend.
     """
 
-    def __init__(self, ax, ratings: int, digitized: int = 0):
+    def __init__(self, ax, ratings: int, digitized: int = 0, legend: dict | None = None):
         self.ax = ax
         self.simulation = ax.plot([], [], color="k", lw=2.2)[0]
         self.swept_up = ax.plot([], [], color="0.45", lw=1.0, ls=":")[0]
@@ -63,7 +67,7 @@ class ComparisonDrawing:
             self._rating_line(k)
         for k in range(digitized):
             self._digitized_line(k)
-        self.legend = LegendInPlace(ax, fontsize=FONT_SMALL, loc="upper left")
+        self.legend = LegendInPlace(ax, **({"fontsize": FONT_SMALL, "loc": "upper left"} | (legend or {})))
 
     def _rating_line(self, k: int):
         while len(self.rating_lines) <= k:
@@ -103,7 +107,7 @@ class ComparisonDrawing:
         return self
 
 
-def draw_comparison(ax, sweep, ratings: dict, digitized=()) -> ComparisonDrawing:
+def draw_comparison(ax, sweep, ratings: dict, digitized=(), legend: dict | None = None) -> ComparisonDrawing:
     """Draw Figure III.12: gearlib's dynamic factor against the formulas, on one axis.
 
     Every curve is the dynamic load over the static load: factors that
@@ -119,6 +123,8 @@ def draw_comparison(ax, sweep, ratings: dict, digitized=()) -> ComparisonDrawing
         :func:`gearlib.ratings.pair_ratings` at the sweep's speeds.
     digitized : sequence of gearlib.datasets.DigitizedCurve
         Digitized data, drawn as markers with their source in the legend.
+    legend : dict or None
+        Options of the legend (:class:`ComparisonDrawing`); default upper left, inside the panel.
 
     Returns
     -------
@@ -126,12 +132,17 @@ def draw_comparison(ax, sweep, ratings: dict, digitized=()) -> ComparisonDrawing
         The curves, to be updated with another sweep and ratings (:meth:`~ComparisonDrawing.update`).
     """
     digitized = tuple(digitized)
-    return ComparisonDrawing(ax, len(ratings), len(digitized)).update(sweep, ratings, digitized)
+    return ComparisonDrawing(ax, len(ratings), len(digitized), legend).update(sweep, ratings, digitized)
 
 
 def figure_comparison(sweep, ratings: dict, digitized=()) -> Figure:
-    """Figure III.12 (reproduced): simulation, empirical formulas and today's standards."""
-    fig, ax = plt.subplots(figsize=(8.5, 5), layout="constrained")
-    draw_comparison(ax, sweep, ratings, digitized)
+    """Figure III.12 (reproduced): simulation, empirical formulas and today's standards.
+
+    The legend is below the panel, in two columns: inside, upper left, it covered the simulation's
+    peak (near 4700 rpm, a dynamic factor near 6, on the report's system; issue 27).
+    """
+    fig, ax = plt.subplots(figsize=(8.5, 6.2), layout="constrained")
+    draw_comparison(ax, sweep, ratings, digitized,
+                    legend={"loc": "upper center", "bbox_to_anchor": (0.5, -0.12), "ncol": 2, "frameon": False})
     fig.suptitle("Figure III.12 (reproduced): simulation, empirical formulas and today's standards", fontsize=10)
     return fig

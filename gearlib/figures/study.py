@@ -10,7 +10,7 @@ from .in_place import joined, refit_limits, set_curve
 from .style import FONT_SMALL, ZONE_COLORS
 
 __all__ = [
-    "BranchesDrawing", "draw_branches", "figure_dynamic_factor", "figure_response_surface", "figure_response_contour",
+    "BranchesDrawing", "draw_branches", "figure_dynamic_factor", "figure_response_surface", "response_levels", "figure_response_contour",
     "LOG_SCALE_RATIO", "dynamic_factor_scale", "figure_parameter_effect", "draw_load_effect", "figure_load_effect"
 ]
 
@@ -183,55 +183,105 @@ def figure_dynamic_factor(sweep, critical_speeds=None, label: str = "gearlib", c
 
 
 def figure_response_surface(sweep) -> Figure:
-    """Figure III.5 (reproduced): dynamic factor over speed and contact position (3-D)."""
-    fig = plt.figure(figsize=(8.5, 6), layout="constrained")
-    ax = fig.add_subplot(projection="3d")
+    """Figure III.5 (reproduced): dynamic factor over speed and contact position (3-D).
+
+    The 3-D panel is placed by hand, drawn at 0.9 of its size, with short axis labels, and an
+    invisible frame spans the figure: under ``layout="constrained"`` the panel's y and z labels ran
+    off the picture, and the book's ``bbox_inches="tight"`` crop cut them, since a 3-D panel's
+    tight box leaves its axis labels out (issue 27).  ``tests/test_plotting.py`` checks that every
+    axis label lies inside the figure and inside its tight box.
+    """
+    from matplotlib.patches import Rectangle
+
+    fig = plt.figure(figsize=(5.9, 5.6))
+    ax = fig.add_axes((-0.2, -0.04, 1.25, 1.06), projection="3d")
+    fig.add_artist(Rectangle((0, 0), 1, 1, transform=fig.transFigure, fill=False, edgecolor="none"))
     n = sweep.dynamic_load.shape[1]
     position, speed = np.meshgrid(np.arange(1, n + 1), sweep.speed_rpm)
     ax.plot_surface(speed, position, sweep.dynamic_load / sweep.static_load, cmap="viridis", linewidth=0, antialiased=True, rcount=80, ccount=60)
-    ax.set_xlabel("speed [rpm]")
-    ax.set_ylabel(f"contact position (1-{n}, one mesh cycle)")
-    ax.set_zlabel("dynamic load / static load")
+    ax.set_box_aspect(None, zoom=0.9)
+    ax.set_xlabel("pinion speed [rpm]", labelpad=8)
+    ax.set_ylabel(f"contact position\n(1 to {n}, 1 = A)", labelpad=10)
+    ax.set_zlabel("dynamic / static load", labelpad=6)
     ax.view_init(elev=30, azim=-60)
     fig.suptitle("Figure III.5 (reproduced): system dynamic response", fontsize=11)
     return fig
 
 
+def response_levels(ratio, bands: int = 8) -> np.ndarray:
+    """Band edges of Figure III.6's filled map: at most ``bands`` bands of a round width, edges halfway between round values.
+
+    The edges sit halfway between multiples of the width (0.5, 1.5, 2.5 for a width of 1), so that
+    the static level (a ratio of 1), about which the load ripples at low speed, lies inside a band,
+    not on an edge: an edge there gave a thicket of contours at every speed (issue 27).
+
+    Parameters
+    ----------
+    ratio : array_like
+        Dynamic over static load at every speed and contact position. [-]
+    bands : int
+        Most bands over the range of ``ratio``.
+
+    Returns
+    -------
+    numpy.ndarray
+        Increasing band edges, the first below the smallest value and the last above the largest. [-]
+    """
+    values = np.asarray(ratio, dtype=float)
+    low, high = float(np.nanmin(values)), float(np.nanmax(values))
+    width = next(w for w in (0.1, 0.2, 0.25, 0.5, 1.0, 2.0, 2.5, 5.0, 10.0, 20.0, 25.0, 50.0, 100.0, np.inf)
+                 if (high - low) / w <= bands - 1)
+    if not np.isfinite(width):
+        raise ValueError(f"ratio spans {low:g} to {high:g}: too wide a range for {bands} bands")
+    first = (np.floor(low / width - 0.5) + 0.5) * width
+    return first + width * np.arange(int(np.ceil((high - first) / width)) + 1)
+
+
 def figure_response_contour(sweep, pair=None) -> Figure:
-    """Figure III.6 (reproduced): contour of the dynamic factor, separation shaded.
+    """Figure III.6 (reproduced): a filled map of the dynamic factor, separation hatched.
 
     Positions are numbered 1 to n over one mesh cycle (the report's 121),
-    1 at A.  With ``pair`` (the sweep's :class:`gearlib.geometry.GearPair`),
+    1 at A.  The map has a few bands (:func:`response_levels`) and a colour
+    bar instead of line contours: at the jump between the branches the
+    response changes abruptly with speed, and line contours piled up
+    there into one black band (issue 27); a band's edge shows the jump as
+    one colour edge.  With ``pair`` (the sweep's :class:`gearlib.geometry.GearPair`),
     the points A, B and C of the line of action are marked: the cycle runs
     from A to C, the double-contact zone from A to B (where the report
     places the separation), single contact from B to C.
     """
-    fig, ax = plt.subplots(figsize=(8.5, 5.4), layout="constrained")
+    fig, ax = plt.subplots(figsize=(8.5, 5.6), layout="constrained")
     n = sweep.dynamic_load.shape[1]
     position = np.arange(1, n + 1)
     ratio = sweep.dynamic_load / sweep.static_load
-    contour = ax.contour(position, sweep.speed_rpm, ratio, levels=12, cmap="viridis", linewidths=1)
-    ax.clabel(contour, fontsize=FONT_SMALL, fmt="%.1f")
-    ax.contourf(position, sweep.speed_rpm, sweep.separation.astype(float), levels=[0.5, 1.5], colors=["#fb9a99"], alpha=0.6)
-    ax.plot([], [], "s", color="#fb9a99", label="teeth separate")
+    levels = response_levels(ratio)
+    bands = ax.contourf(position, sweep.speed_rpm, ratio, levels=levels, cmap="viridis")
+    bar = fig.colorbar(bands, ax=ax, pad=0.01)
+    bar.set_label("dynamic load / static load")
+    bar.set_ticks(levels[:-1] + np.diff(levels) / 2)  # each band's middle value: 1, 2, 3 ...
+    bar.ax.tick_params(labelsize=FONT_SMALL)
+    separated = sweep.separation.astype(float)
+    ax.contourf(position, sweep.speed_rpm, separated, levels=[0.5, 1.5], colors="none", hatches=["////"])
+    ax.contour(position, sweep.speed_rpm, separated, levels=[0.5], colors="#e31a1c", linewidths=1.2)
+    ax.fill([], [], facecolor="none", edgecolor="#e31a1c", hatch="////", label="teeth separate")
     peak_position = np.argmax(ratio, axis=1) + 1
-    ax.plot(peak_position, sweep.speed_rpm, ".", color="k", ms=3, label="highest load at each speed")
+    ax.plot(peak_position, sweep.speed_rpm, "o", mfc="w", mec="k", mew=0.5, ms=3, label="highest load at each speed")
     if pair is not None and sweep.roll_angle is not None:
         path = sweep.roll_angle * pair.pinion.base_radius
         points = pair.line_of_action_points
         if points["B"] < points["C"]:
             b = float(np.interp(points["B"], path, position))
-            ax.axvspan(position[0], b, color=ZONE_COLORS["double"], alpha=0.08, lw=0, label="double contact A-B")
+            ax.axvspan(position[0], b, ymin=0.975, color=ZONE_COLORS["double"], lw=0, label="double contact A-B")
             names = ("A", "B", "C")
         else:  # high contact ratio: three pairs while the pair two base pitches ahead is on the path
             end = float(np.interp(points["D"] - 2 * pair.base_pitch, path, position))
-            ax.axvspan(position[0], end, color=ZONE_COLORS["triple"], alpha=0.08, lw=0, label="triple contact")
+            ax.axvspan(position[0], end, ymin=0.975, color=ZONE_COLORS["triple"], lw=0, label="triple contact")
             names = ("A", "C")
         for name in names:
             at = float(np.interp(points[name], path, position, right=np.nan))
             if name == "C" and not np.isfinite(at):  # the cycle ends one base pitch after A, at C
                 at = float(n)
-            ax.axvline(at, color="k", lw=1.0, ls="--")
+            ax.axvline(at, color="w", lw=1.0, ls="--")
             ax.annotate(name, (at, 1.0), xycoords=("data", "axes fraction"), xytext=(0, 3), textcoords="offset points",
                         ha="center", va="bottom", fontsize=10, fontweight="bold")
     ax.set_xlabel(f"contact position (1 to {n} over one mesh cycle, 1 = A)")
