@@ -317,3 +317,65 @@ def test_the_figure_index_links_every_figure_of_the_book(book):
     assert names, "no named figures found in the notebooks"
     missing = [name for name in names if name not in linked]
     assert not missing, f"{FIGURE_INDEX}: figures of the book not linked from the index: {missing}"
+
+
+# --- captions (issue 27) --------------------------------------------------------
+
+GLUE_FIGURE = re.compile(r"```\{glue:figure\} (?P<key>\S+)\n(?P<options>(?::[^\n]*\n)*)\n(?P<caption>.*?)\n```", re.DOTALL)
+CAPTION_LABEL = re.compile(r"\*\*Figure (?P<number>(?:II|III)\.\d+|\d+\.\d+)(?: \([^)]*\))?\.\*\*\s+(?P<text>.+)", re.DOTALL)
+
+
+def notebook_figures():
+    """Each captioned figure of the chapters, in order: (notebook, chapter, name, caption, the markdown after it)."""
+    import json
+
+    found = []
+    for path in sorted((ROOT / "notebooks").glob("*.ipynb")):
+        cells = json.loads(path.read_text(encoding="utf-8"))["cells"]
+        for k, cell in enumerate(cells):
+            for block in GLUE_FIGURE.finditer("".join(cell["source"])):
+                name = re.search(r":name: (\S+)", block["options"])[1]
+                after = "".join(cells[k + 1]["source"]) if k + 1 < len(cells) and cells[k + 1]["cell_type"] == "markdown" else ""
+                found.append((path.name, int(path.name[:2]), name, block["caption"].strip(), after))
+    return found
+
+
+def test_every_figure_caption_is_a_caption():
+    """Issue 27: "Figure III.4." alone in the figure and its caption in the paragraph below it is no caption. Each
+    glued figure's caption (the text inside its directive) starts with its number in bold and says what the figure
+    shows in a sentence or more; no paragraph below a figure starts with a figure's bold label. The report's
+    figures keep the report's numbers (II.n, III.n); the book's own are numbered by chapter (8.1, 8.2, ...), in order."""
+    figures = notebook_figures()
+    directives = sum(path.read_text(encoding="utf-8").count("{glue:figure}") for path in (ROOT / "notebooks").glob("*.ipynb"))
+    assert directives and len(figures) == directives, f"{len(figures)} of {directives} glued figures read"
+    problems, own = [], {}
+    for notebook, chapter, name, caption, after in figures:
+        label = CAPTION_LABEL.match(caption)
+        if not label:
+            problems.append(f"{notebook} {name}: caption does not start with a bold figure number: {caption[:60]!r}")
+            continue
+        if len(label["text"].split()) < 6:
+            problems.append(f"{notebook} {name}: caption is a label, not a caption: {caption!r}")
+        if re.match(r"\s*\*\*(Figure \S+|[A-Z][\w ]+)\*\*", after):
+            problems.append(f"{notebook} {name}: the paragraph below starts with a caption's label: {after[:60]!r}")
+        number = label["number"]
+        if not number.startswith("I"):
+            own.setdefault(chapter, []).append(number)
+    for chapter, numbers in own.items():
+        expected = [f"{chapter}.{k}" for k in range(1, len(numbers) + 1)]
+        if numbers != expected:
+            problems.append(f"chapter {chapter}: the book's own figures are numbered {numbers}, not {expected}")
+    assert 8 in own and len(own[8]) == 8, f"chapter 8's figures are not numbered: {own.get(8)}"
+    assert not problems, "\n".join(problems)
+
+
+def test_the_figure_index_gives_each_figure_beyond_the_report_its_number():
+    """book/figures.md: each row of "Figures beyond the report" starts with the number its caption gives it."""
+    numbers = {name: CAPTION_LABEL.match(caption)["number"] for *_, name, caption, _ in notebook_figures()
+               if CAPTION_LABEL.match(caption) and not CAPTION_LABEL.match(caption)["number"].startswith("I")}
+    index = (ROOT / "book" / "figures.md").read_text(encoding="utf-8")
+    beyond = index[index.index("## Figures beyond the report"):]
+    rows = {re.search(r"<(fig-[\w-]+)>", line)[1]: line.split("|")[1].strip()
+            for line in beyond.splitlines() if line.startswith("|") and "<fig-" in line}
+    wrong = {name: rows.get(name) for name, number in numbers.items() if not (rows.get(name) or "").startswith(number + " ")}
+    assert numbers and not wrong, f"rows of the figure index without their figure's number: {wrong}"
