@@ -9,7 +9,7 @@ no index of row numbers.  The numerical core never imports this module.
 
 from __future__ import annotations
 
-__all__ = ["keep", "show", "table", "column_header"]
+__all__ = ["keep", "show", "table", "column_header", "BRANCH_COLUMNS"]
 
 
 def keep(name: str, value) -> None:
@@ -45,6 +45,19 @@ def show(name: str, fig) -> None:
     plt.close(fig)
 
 
+BRANCH_COLUMNS = {
+    "found_by": ("found", None, None),
+    "speed_min_rpm": ("from", "rpm", 0),
+    "speed_max_rpm": ("to", "rpm", 0),
+    "peak_dynamic_factor": ("peak DF", None, 2),
+    "peak_speed_rpm": ("peak at", "rpm", 0),
+    "harmonic": ("harmonic of the mesh stiffness", None, 0),
+    "back_side_contact": ("back flanks strike", None, None),
+    "contact_losses": ("contact losses per mesh period", None, 0),
+}
+"""The columns of :func:`gearlib.study.branch_table` as :func:`table` shows them: ``table(branches, BRANCH_COLUMNS)``."""
+
+
 def column_header(label: str, unit: str | None = None) -> str:
     """A column's header: ``label [unit]``, or the label alone for a number without a unit or a text.
 
@@ -65,7 +78,12 @@ def _formatter(digits):
     import numpy as np
 
     if digits is None:
-        return lambda value: "—" if value is None or (isinstance(value, float) and np.isnan(value)) else str(value)
+        def text(value):
+            if isinstance(value, (bool, np.bool_)):
+                return "yes" if value else "no"
+            return "—" if value is None or (isinstance(value, float) and np.isnan(value)) else str(value)
+
+        return text
     spec = f".{digits}f" if isinstance(digits, numbers.Integral) else str(digits)
 
     def format_cell(value):
@@ -87,7 +105,7 @@ def table(frame, columns: dict, index: tuple | None = None, caption: str | None 
         ``{column of frame: (label, unit, digits)}`` or ``(label, unit, digits, per)``, in the order
         the columns are shown.  ``unit`` is written in brackets after the label (``None`` or ``""``:
         a ratio or a text); ``digits`` is the number of decimals (int), a format spec (str, e.g.
-        ``".3g"``) or None for a text column.  ``per`` is the size of the shown unit in the frame's
+        ``".3g"``) or None for a text column (a yes/no column reads "yes" or "no").  ``per`` is the size of the shown unit in the frame's
         (``MICROINCH`` to show metres in µin): the cell shows the value divided by it.  Columns of
         ``frame`` not named are left out.  A missing number (NaN) reads "—".
     index : tuple or None
