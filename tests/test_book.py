@@ -139,6 +139,36 @@ def test_chapter_page_has_executed_outputs(book, docname):
         assert WIDGET_VIEW in scripts, f"{page.name}: no widget view in any cell output"
 
 
+def table_cells(page) -> list[str]:
+    """The texts of the table cells of a chapter page's cell outputs (the tables a reader sees)."""
+    import html as html_module
+
+    source = page.read_text(encoding="utf-8")
+    outputs = re.findall(r'<div class="cell_output docutils container">(.*?)</div>\s*</div>\s*</div>', source, re.DOTALL)
+    return [html_module.unescape(re.sub(r"<[^>]+>", "", cell)).strip()
+            for output in outputs for cell in re.findall(r"<t[dh][^>]*>(.*?)</t[dh]>", output, re.DOTALL)]
+
+
+def significant_digits(number: str) -> int:
+    """Digits of a printed number that carry its value: "6303.030303" has 10, "0.029509" 5, "1.976862e-06" 7."""
+    return len(number.split("e")[0].replace("-", "").replace(".", "").lstrip("0"))
+
+
+@pytest.mark.parametrize("docname", NOTEBOOK_DOCS)
+def test_no_chapter_shows_a_raw_data_frame(book, docname):
+    """Issue 27: raw frames reached the reader (6303.030303 rpm, 1.976862e-06 m beside µin, 473.0 µin). A chapter's
+    outputs show no pandas frame as pandas prints it (its HTML has class "dataframe"; gearlib.notebook.table and a
+    formatted Styler do not), and no table cell a number with more than 6 significant digits. (Printed lines may need
+    more: chapter 1's undercut warning tells a form radius of 25.35997 mm from a base radius of 25.35995 mm; that no
+    frame is printed is held by tests/test_notebook.py.)"""
+    page = book.page(docname)
+    raw = page.read_text(encoding="utf-8").count('class="dataframe"')
+    assert not raw, f"{page.name}: {raw} data frames shown as pandas prints them; use gearlib.notebook.table"
+    numbers = [n for cell in table_cells(page) for n in re.findall(r"(?<![\w.])-?\d+\.\d+(?:e[-+]\d+)?", cell)]
+    long = [n for n in numbers if significant_digits(n) > 6]
+    assert not long, f"{page.name}: numbers with more digits than a reader can use: {long[:10]}"
+
+
 # --- the committed notebooks ------------------------------------------------
 
 @pytest.mark.parametrize("path", COMMITTED_NOTEBOOKS, ids=lambda p: p.name)

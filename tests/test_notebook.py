@@ -84,3 +84,45 @@ def test_branch_table_columns_name_every_column_of_the_branch_table():
                            "peak_speed_rpm": 2960.0, "harmonic": 3, "back_side_contact": np.True_, "contact_losses": 2}])
     headers, rows = cells(table(frame, BRANCH_COLUMNS))
     assert rows == [["seeded", "2045", "2960", "5.19", "2960", "3", "yes", "2"]] and "from [rpm]" in headers
+
+
+def printed_frames(source: str) -> list[str]:
+    """The statements of a code cell that print a data frame as pandas prints it (``print(frame)``, ``.to_string()``)
+    or show one raw as the cell's value (``frame.round(3)``, ``pd.DataFrame(...)``)."""
+    import ast
+
+    tree = ast.parse(source)
+    found = [ast.unparse(node) for node in ast.walk(tree)
+             if isinstance(node, ast.Call) and isinstance(node.func, ast.Attribute) and node.func.attr == "to_string"]
+    for node in ast.walk(tree):
+        if isinstance(node, ast.Call) and isinstance(node.func, ast.Name) and node.func.id == "print":
+            for arg in node.args:  # print(frame[[...]]), print(frame.assign(...)), print(frame.round(2)), print(pd.DataFrame(...))
+                method = isinstance(arg, ast.Call) and isinstance(arg.func, ast.Attribute) and arg.func.attr in ("assign", "round", "DataFrame")
+                on_numpy = method and isinstance(arg.func.value, ast.Name) and arg.func.value.id in ("np", "numpy")  # np.round(array)
+                if isinstance(arg, ast.Subscript) and isinstance(arg.slice, ast.List) or (method and not on_numpy):
+                    found.append(ast.unparse(node))
+    last = tree.body[-1] if tree.body else None
+    if isinstance(last, ast.Expr) and isinstance(last.value, ast.Call) and isinstance(last.value.func, ast.Attribute) \
+            and last.value.func.attr in ("round", "DataFrame", "rename_axis", "pivot", "to_frame"):
+        found.append(ast.unparse(last))
+    return found
+
+
+def test_printed_frames_finds_what_issue_27_found():
+    assert printed_frames('print(ex2[["envelope", "up"]])') and printed_frames("print(ex4.round(3).to_string(index=False))")
+    assert printed_frames('x = 1\nframe.pivot(index="a", columns="b").round(0)')
+    assert not printed_frames('print(f"{x:.3f}")\nprint(np.round(speeds, 1))\ntable(frame, {"a": ("a", "rpm", 0)})')
+
+
+def test_no_chapter_prints_a_raw_data_frame():
+    """Issue 27: chapter 8's exercises printed raw frames (6303.030303, 1.976862e-06 m beside µin). No code cell of a
+    chapter prints a frame or shows one unformatted; gearlib.notebook.table shows it."""
+    import json
+    from pathlib import Path
+
+    found = []
+    for path in sorted((Path(__file__).parents[1] / "notebooks").glob("*.ipynb")):
+        for cell in json.loads(path.read_text(encoding="utf-8"))["cells"]:
+            if cell["cell_type"] == "code":
+                found += [f"{path.name} {cell['id']}: {statement[:100]}" for statement in printed_frames("".join(cell["source"]))]
+    assert not found, "\n".join(found)
