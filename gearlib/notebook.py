@@ -147,6 +147,10 @@ def table(frame, columns: dict, index: tuple | None = None, caption: str | None 
         raise ValueError(f"two columns would have the same header {repeated}: name each for what it holds")
     shown = shown.rename(columns=headers).reset_index(drop=True)
     styled = shown.style.format(formats).hide(axis="index")
+    numbers = [headers[name] for name, spec in specs.items() if spec[2] is not None]
+    if numbers:  # numbers right-aligned in figures of equal width, so that their digits line up down a column
+        styled = styled.set_properties(subset=numbers, **{"text-align": "right", "font-variant-numeric": "tabular-nums",
+                                                          "white-space": "nowrap"})
     if caption:
         styled = styled.set_caption(caption)
     return styled

@@ -126,3 +126,12 @@ def test_no_chapter_prints_a_raw_data_frame():
             if cell["cell_type"] == "code":
                 found += [f"{path.name} {cell['id']}: {statement[:100]}" for statement in printed_frames("".join(cell["source"]))]
     assert not found, "\n".join(found)
+
+
+def test_numbers_are_right_aligned_and_texts_are_not(frame):
+    html = table(frame, {"relief": ("tip relief", None, None), "envelope_rpm": ("peak at", "rpm", 0)}).to_html()
+    blocks = re.findall(r"([^{}]+)\{([^}]*)\}", html.split("</style>")[0].split("<style", 1)[1].split(">", 1)[1])
+    rules = {cell.strip(): rule for cells, rule in blocks for cell in cells.split(",")}
+    number_cell = next(rule for cell, rule in rules.items() if cell.endswith("_row0_col1"))
+    assert "text-align: right" in number_cell and "tabular-nums" in number_cell
+    assert not any(cell.endswith("col0") for cell in rules), "a text column is aligned like numbers"
