@@ -151,6 +151,9 @@ def table(frame, columns: dict, index: tuple | None = None, caption: str | None 
     if numbers:  # numbers right-aligned in figures of equal width, so that their digits line up down a column
         styled = styled.set_properties(subset=numbers, **{"text-align": "right", "font-variant-numeric": "tabular-nums",
                                                           "white-space": "nowrap"})
+        positions = [list(shown.columns).index(header) for header in numbers]
+        styled = styled.set_table_styles([{"selector": f"th.col_heading.col{k}", "props": "text-align: right;"} for k in positions],
+                                         overwrite=False)
     if caption:
         styled = styled.set_caption(caption)
     return styled

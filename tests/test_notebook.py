@@ -135,3 +135,5 @@ def test_numbers_are_right_aligned_and_texts_are_not(frame):
     number_cell = next(rule for cell, rule in rules.items() if cell.endswith("_row0_col1"))
     assert "text-align: right" in number_cell and "tabular-nums" in number_cell
     assert not any(cell.endswith("col0") for cell in rules), "a text column is aligned like numbers"
+    assert re.search(r"th\.col_heading\.col1\s*\{\s*text-align: right", html), "a number column's header is not over its numbers"
+    assert not re.search(r"th\.col_heading\.col0\s*\{", html)
