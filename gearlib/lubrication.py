@@ -329,6 +329,26 @@ def friction_buckingham(sliding_velocity):
     return 0.05 * np.exp(-0.125 * vs) + 0.002 * np.sqrt(vs)  # Eq. (II.58)
 
 
+def buckingham_minimum() -> tuple[float, float]:
+    """The smallest value of Buckingham's coefficient (Eq. II.58) and the sliding speed where it lies.
+
+    ``df/dVs = -0.00625 exp(-0.125 Vs) + 0.001 / sqrt(Vs)`` vanishes once
+    for ``Vs > 0``; below that speed the coefficient falls from its limit
+    0.05 at ``Vs = 0``, above it it rises as ``0.002 sqrt(Vs)``.
+
+    Returns
+    -------
+    sliding_velocity : float
+        The sliding speed of the minimum. [m/s]
+    coefficient : float
+        The minimum friction coefficient. [-]
+    """
+    from scipy.optimize import brentq
+
+    vs = brentq(lambda v: -0.00625 * np.exp(-0.125 * v) + 0.001 / np.sqrt(v), 1.0, 100.0, xtol=1e-12)  # in/s
+    return vs * INCH, float(friction_buckingham(vs * INCH))
+
+
 def friction_benedict_kelley(
     load,
     face_width,
@@ -595,3 +615,56 @@ def lubrication_cycle(
         static_load=load,
         cycle=cycle,
     )
+
+
+def friction_extremes(lub: LubricationCycle) -> dict:
+    """Where one pair's friction coefficient is largest and smallest from A to D.
+
+    Read on the positions the cycle was computed at (those a figure of the
+    coefficient along the path draws, :meth:`gearlib.mesh.MeshCycle.along_path`),
+    so a position is exact to one step of that grid.
+
+    Parameters
+    ----------
+    lub : LubricationCycle
+        The lubrication of one cycle.
+
+    Returns
+    -------
+    dict
+        ``largest`` and ``smallest``, the coefficients [-];
+        ``largest_roll_deg``, the pinion roll angle of the largest [deg];
+        ``largest_point``, the named point (A, B, P, C or D) within one grid
+        step of it, or ``""``; ``smallest_roll_deg``, the roll angles of the
+        smallest before P and after P [deg]; ``smallest_from_pitch_deg``, how
+        far each lies from P (approach, recess) [deg]; ``smallest_sliding``,
+        the sliding speed at the smallest [m/s]; ``at_ends``, the coefficients
+        at A and at D [-]; ``pitch_roll_deg``, P's roll angle [deg];
+        ``step_deg``, the grid step [deg].
+    """
+    cycle = lub.cycle
+    pair = cycle.pair
+    s, f = cycle.along_path(lub.friction_coefficient)
+    _, vs = cycle.along_path(lub.sliding_velocity)
+    roll = np.degrees(s / pair.pinion.base_radius)
+    points = {k: float(np.degrees(v)) for k, v in pair.roll_angles.items()}
+    pitch = points["P"]
+    step = float(np.max(np.diff(roll)))
+    k_max = int(np.argmax(f))
+    named = min(points, key=lambda k: abs(points[k] - roll[k_max]))
+    before, after = roll < pitch, roll >= pitch
+    k_before = int(np.flatnonzero(before)[np.argmin(f[before])])
+    k_after = int(np.flatnonzero(after)[np.argmin(f[after])])
+    k_min = k_before if f[k_before] <= f[k_after] else k_after
+    return {
+        "largest": float(f[k_max]),
+        "largest_roll_deg": float(roll[k_max]),
+        "largest_point": named if abs(points[named] - roll[k_max]) <= step else "",
+        "smallest": float(f[k_min]),
+        "smallest_roll_deg": (float(roll[k_before]), float(roll[k_after])),
+        "smallest_from_pitch_deg": (float(pitch - roll[k_before]), float(roll[k_after] - pitch)),
+        "smallest_sliding": float(abs(vs[k_min])),
+        "at_ends": (float(f[0]), float(f[-1])),
+        "pitch_roll_deg": pitch,
+        "step_deg": step,
+    }

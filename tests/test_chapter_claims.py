@@ -105,3 +105,29 @@ def test_damping_claims_of_chapters_5_and_7(case):
     assert abs(peaks[0.02]["up"][1] - peaks[0.10]["up"][1]) < 0.1
     assert peaks[0.02]["band"] > 0 and peaks[0.10]["band"] > 0 and peaks[0.14]["band"] == 0
     assert peaks[0.14]["up"][1] > peaks[0.20]["up"][1] + 0.3
+
+
+@pytest.mark.parametrize("rpm", [1000, 10000])
+def test_figure_ii_17_caption(rpm):
+    """Chapter 3's caption of Figure II.17 (Buckingham's Eq. II.58 along A-D, nasa-baseline, speeds 1000 and
+    10000 rpm as the chapter's parameters): at 1000 rpm the coefficient is largest at P (within one position of
+    the grid, where Eq. II.58 has its limit 0.05) and reaches the model's minimum on each side of P, between A
+    and B and between C and D; at 10000 rpm the minimum lies within 1° of P and the largest is at the ends of
+    the path, above 0.05."""
+    from gearlib.lubrication import buckingham_minimum, friction_extremes, lubrication_cycle
+
+    case = load_case("nasa-baseline")
+    lub = lubrication_cycle(case.mesh_cycle(), rpm, **(case.lubrication_options | {"model": "buckingham"}))
+    ext = friction_extremes(lub)
+    roll = {k: np.degrees(v) for k, v in case.pair.roll_angles.items()}
+    before, after = ext["smallest_roll_deg"]
+    assert ext["smallest"] == pytest.approx(buckingham_minimum()[1], rel=1e-3)
+    if rpm == 1000:
+        assert ext["largest_point"] == "P"
+        assert abs(ext["largest_roll_deg"] - roll["P"]) <= ext["step_deg"]
+        assert ext["largest"] == pytest.approx(0.05, abs=2e-3)
+        assert roll["A"] < before < roll["B"] and roll["C"] < after < roll["D"]
+        assert max(ext["at_ends"]) < 0.5 * ext["largest"]
+    else:
+        assert ext["largest_point"] in ("A", "D") and min(ext["at_ends"]) > 0.05
+        assert max(ext["smallest_from_pitch_deg"]) < 1.0

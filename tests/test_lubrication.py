@@ -189,3 +189,14 @@ def test_case_json_lubrication_object():
         assert len(lub[key]) == n, key
     assert set(lub["regime"]) <= {"boundary", "mixed", "EHD", "hydrodynamic"}
     assert all(math.isfinite(v) for v in lub["friction_coefficient"])
+
+
+def test_buckingham_minimum_is_the_formula_minimum():
+    """Eq. (II.58) falls from 0.05 at Vs = 0 to one minimum, then rises as 0.002 sqrt(Vs)."""
+    from gearlib.lubrication import buckingham_minimum, friction_buckingham
+
+    vs, f = buckingham_minimum()
+    grid = np.linspace(0.0, 5.0, 50001)   # m/s
+    assert f == pytest.approx(friction_buckingham(grid).min(), rel=1e-9)
+    assert vs == pytest.approx(grid[np.argmin(friction_buckingham(grid))], abs=1e-3)
+    assert friction_buckingham(0.0) == pytest.approx(0.05)
