@@ -131,3 +131,47 @@ def test_figure_ii_17_caption(rpm):
     else:
         assert ext["largest_point"] in ("A", "D") and min(ext["at_ends"]) > 0.05
         assert max(ext["smallest_from_pitch_deg"]) < 1.0
+
+
+def test_chapter_6_above_agma_1927_with_the_teeth_in_contact(case, system, base):
+    """Chapter 6 (notebooks/06_comparison.ipynb, its grid is CHAPTER_GRID): at 1000 and 3000 rpm gearlib's envelope lies
+    above the AGMA 1927 (Ross) factor, Eq. (III.17), with the teeth in contact and one solution both ways; 3000 rpm is a
+    peak where the third harmonic of the mesh frequency meets the mesh mode (8688 rpm / 3), 1000 rpm lies near the ninth
+    (965 rpm); read as the tooth-load factor gearlib is below the formula at both.  At 10000 rpm the formula is above."""
+    from gearlib.study import above_formula
+
+    ross = case.ratings(CHAPTER_GRID)["agma_ross"]["load_ratio"]
+    table = above_formula(base, ross, system.modal().critical_speeds, (1000, 3000, 10000))
+    low, mid, high = table.itertuples()
+    for row in (low, mid):
+        assert row.exceeds and not row.separated and not row.coexist and not row.back_side and row.branch == "both"
+        assert row.mode == 3 and row.tooth_load_factor < row.formula
+    assert (low.harmonic, mid.harmonic) == (9, 3) and mid.on_peak and not low.on_peak
+    assert not high.exceeds
+
+
+def test_chapter_6_backlash_matters_only_where_the_back_flanks_strike(case, system, base):
+    """Chapter 6: half and double the preset's assumed 0.004 in backlash (nasa-baseline's [mesh] backlash), both within
+    gearlib.plausibility's typical range (at most 0.1 module).  Doubled, nothing changes (the back flanks never strike
+    at 0.004 in); halved, they strike at the envelope's peak (4750 rpm, the upper branch), which falls; every speed that
+    changes is one where the teeth separate, and 1000 and 3000 rpm do not change."""
+    from gearlib.plausibility import RELATIVE_RANGES
+    from gearlib.study import backlash_effect, backlash_study
+
+    b = system.backlash
+    assert b == pytest.approx(0.004 * 0.0254)
+    module = case.pair.pinion.module
+    sweeps = backlash_study(system, CHAPTER_GRID, (b / 2, b, 2 * b))
+    effect = backlash_effect(sweeps, b, module)
+    half, same, double = effect.itertuples()
+    assert same.peak == pytest.approx(base.peaks[0].dynamic_factor) and same.changed_speeds == 0
+    assert double.changed_speeds == 0 and double.back_side_speeds == 0 and same.back_side_speeds == 0
+    assert half.back_side_speeds >= 1 and half.peak < same.peak and half.largest_change_rpm == same.peak_rpm
+    limits = RELATIVE_RANGES["backlash_per_module"]
+    assert limits.typical_low <= half.backlash_modules < double.backlash_modules <= limits.typical_high
+    changed = np.abs(sweeps[b / 2].dynamic_factor - base.dynamic_factor) > 1e-6
+    assert np.all(base.separated[changed])
+    k = np.isin(CHAPTER_GRID, (1000, 3000))
+    np.testing.assert_array_equal(sweeps[b / 2].dynamic_factor[k], base.dynamic_factor[k])
+    with pytest.raises(ValueError, match="reference"):
+        backlash_effect(sweeps, 3 * b, module)

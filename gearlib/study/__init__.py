@@ -25,6 +25,9 @@ Its rooms (modules):
 * :mod:`gearlib.study.tables`: tables of sweeps and studies.
 * :mod:`gearlib.study.parameters`: two-parameter studies (:func:`vary`,
   :func:`parameter_study`, :func:`compare_systems`).
+* :mod:`gearlib.study.formulas`: a sweep beside a speed-only formula
+  (:func:`above_formula`) and at other backlashes (:func:`backlash_study`,
+  :func:`backlash_effect`).
 
 Every public name of the rooms that users import is importable from
 ``gearlib.study`` itself.  A module setting (:data:`JOIN_STEP`, ...) lives in
@@ -43,6 +46,7 @@ from .sweep import (DIRECTIONS, SOLUTION_SEARCH_POINTS, SOLUTION_SEARCH_SPAN, So
                     sweep_stages, unstable_parts)
 from .tables import branch_table, contact_losses, highest_load_positions, load_effect, study_frame
 from .parameters import PARAMETERS, check_parameter, compare_systems, parameter_study, vary
+from .formulas import above_formula, backlash_effect, backlash_study
 
 # The public names, in the order of the original single module (autodoc documents them in this order; the
 # constants keep their docstrings in their rooms, where autodoc of this package does not read them).
@@ -98,4 +102,7 @@ __all__ = [
     "study_frame",
     "load_effect",
     "highest_load_positions",
+    "above_formula",
+    "backlash_study",
+    "backlash_effect",
 ]
