@@ -73,6 +73,46 @@ def test_remark_6_rise_to_resonance_then_fall(baseline):
     assert np.all(np.diff(tail) < 0.02)  # falling steadily above the band
 
 
+@pytest.fixture(scope="module")
+def critical_speeds(case):
+    """gearlib.modal's critical speeds of the report's §III.3 system: the report prints "the first three system
+    critical speeds were: 89.6 rpm, 179.1 rpm, and 8688 rpm" (§III.3, just before §III.3.1)."""
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        critical = case.gear_system().modal().critical_speeds
+    assert np.all(np.abs(critical - [89.6, 179.1, 8688]) <= [0.05, 0.05, 1.0]), critical   # the printed digits
+    return critical
+
+
+def test_remark_6_peaks_where_the_mesh_mode_is(baseline, critical_speeds):
+    """6 with the critical speeds, on this module's grid: swept up (the report's curve), the highest peak is the
+    first harmonic of the mesh frequency meeting mode 3, the mesh mode, bent below its 8688 rpm by separation
+    (measured 3.48 at 7375 rpm, 0.85 of it); the envelope's peak is the same mode on the upper branch, where it
+    folds (5.92 at 4750 rpm).  With the critical speeds doubled no mode lies under the peak and it fails."""
+    verdict = conclusions.remark_6(baseline, critical_speeds)
+    assert verdict.holds, verdict.text
+    up, envelope = verdict.numbers["up_peak"], verdict.numbers["envelope_peak"]
+    assert (up.mode, up.harmonic, up.branch) == (3, 1, "up") and 0.75 <= up.critical_ratios[-1] < 1.0
+    assert (envelope.mode, envelope.harmonic, envelope.branch) == (3, 1, "down") and envelope.band is not None
+    assert not conclusions.remark_6(baseline, 2 * critical_speeds).holds
+
+
+def test_remark_7_read_both_ways(case, baseline):
+    """Remark 7 (report Chapter IV): "The dynamic factor is largest for contact points near the tooth tip."  Figure
+    III.5's axis (§III.3.1): "the dynamic factor, defined by the ratio of the dynamic load to the static load", at each
+    of 121 contact positions.  Read over the static load W the largest tooth load lies between B and C (measured: at
+    0 % of the speeds near a tip; 22.1 deg of roll at 4750 rpm, C at 22.4): not reproduced.  Read over the static load
+    that tooth carries at its position, it lies near a tip (measured: 67 % of the speeds; at A, 12.4 deg, at the
+    envelope's peak): the remark holds."""
+    over_w, over_tooth = conclusions.remark_7_readings(case, baseline)
+    assert not over_w.holds, over_w.text
+    assert over_w.numbers["share_near_tip"] < 0.1
+    assert over_tooth.holds, over_tooth.text
+    assert over_tooth.numbers["share_near_tip"] > 0.5
+    a, b = (np.degrees(case.pair.roll_angles[k]) for k in "AB")
+    assert a <= over_tooth.numbers["roll_deg_at_peak"] < a + 0.5 * (b - a)
+
+
 @pytest.mark.xfail(reason="gearlib: at the envelope's peak the largest tooth load lies between B and C, not near "
                    "the tips A or D", strict=True)
 def test_remark_7_dynamic_factor_largest_near_the_tooth_tip(case, baseline):
