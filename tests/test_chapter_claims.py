@@ -105,3 +105,73 @@ def test_damping_claims_of_chapters_5_and_7(case):
     assert abs(peaks[0.02]["up"][1] - peaks[0.10]["up"][1]) < 0.1
     assert peaks[0.02]["band"] > 0 and peaks[0.10]["band"] > 0 and peaks[0.14]["band"] == 0
     assert peaks[0.14]["up"][1] > peaks[0.20]["up"][1] + 0.3
+
+
+@pytest.mark.parametrize("rpm", [1000, 10000])
+def test_figure_ii_17_caption(rpm):
+    """Chapter 3's caption of Figure II.17 (Buckingham's Eq. II.58 along A-D, nasa-baseline, speeds 1000 and
+    10000 rpm as the chapter's parameters): at 1000 rpm the coefficient is largest at P (within one position of
+    the grid, where Eq. II.58 has its limit 0.05) and reaches the model's minimum on each side of P, between A
+    and B and between C and D; at 10000 rpm the minimum lies within 1° of P and the largest is at the ends of
+    the path, above 0.05."""
+    from gearlib.lubrication import buckingham_minimum, friction_extremes, lubrication_cycle
+
+    case = load_case("nasa-baseline")
+    lub = lubrication_cycle(case.mesh_cycle(), rpm, **(case.lubrication_options | {"model": "buckingham"}))
+    ext = friction_extremes(lub)
+    roll = {k: np.degrees(v) for k, v in case.pair.roll_angles.items()}
+    before, after = ext["smallest_roll_deg"]
+    assert ext["smallest"] == pytest.approx(buckingham_minimum()[1], rel=1e-3)
+    if rpm == 1000:
+        assert ext["largest_point"] == "P"
+        assert abs(ext["largest_roll_deg"] - roll["P"]) <= ext["step_deg"]
+        assert ext["largest"] == pytest.approx(0.05, abs=2e-3)
+        assert roll["A"] < before < roll["B"] and roll["C"] < after < roll["D"]
+        assert max(ext["at_ends"]) < 0.5 * ext["largest"]
+    else:
+        assert ext["largest_point"] in ("A", "D") and min(ext["at_ends"]) > 0.05
+        assert max(ext["smallest_from_pitch_deg"]) < 1.0
+
+
+def test_chapter_6_above_agma_1927_with_the_teeth_in_contact(case, system, base):
+    """Chapter 6 (notebooks/06_comparison.ipynb, its grid is CHAPTER_GRID): at 1000 and 3000 rpm gearlib's envelope lies
+    above the AGMA 1927 (Ross) factor, Eq. (III.17), with the teeth in contact and one solution both ways; 3000 rpm is a
+    peak where the third harmonic of the mesh frequency meets the mesh mode (8688 rpm / 3), 1000 rpm lies near the ninth
+    (965 rpm); read as the tooth-load factor gearlib is below the formula at both.  At 10000 rpm the formula is above."""
+    from gearlib.study import above_formula
+
+    ross = case.ratings(CHAPTER_GRID)["agma_ross"]["load_ratio"]
+    table = above_formula(base, ross, system.modal().critical_speeds, (1000, 3000, 10000))
+    low, mid, high = table.itertuples()
+    for row in (low, mid):
+        assert row.exceeds and not row.separated and not row.coexist and not row.back_side and row.branch == "both"
+        assert row.mode == 3 and row.tooth_load_factor < row.formula
+    assert (low.harmonic, mid.harmonic) == (9, 3) and mid.on_peak and not low.on_peak
+    assert not high.exceeds
+
+
+def test_chapter_6_backlash_matters_only_where_the_back_flanks_strike(case, system, base):
+    """Chapter 6: half and double the preset's assumed 0.004 in backlash (nasa-baseline's [mesh] backlash), both within
+    gearlib.plausibility's typical range (at most 0.1 module).  Doubled, nothing changes (the back flanks never strike
+    at 0.004 in); halved, they strike at the envelope's peak (4750 rpm, the upper branch), which falls; every speed that
+    changes is one where the teeth separate, and 1000 and 3000 rpm do not change."""
+    from gearlib.plausibility import RELATIVE_RANGES
+    from gearlib.study import backlash_effect, backlash_study
+
+    b = system.backlash
+    assert b == pytest.approx(0.004 * 0.0254)
+    module = case.pair.pinion.module
+    sweeps = backlash_study(system, CHAPTER_GRID, (b / 2, b, 2 * b))
+    effect = backlash_effect(sweeps, b, module)
+    half, same, double = effect.itertuples()
+    assert same.peak == pytest.approx(base.peaks[0].dynamic_factor) and same.changed_speeds == 0
+    assert double.changed_speeds == 0 and double.back_side_speeds == 0 and same.back_side_speeds == 0
+    assert half.back_side_speeds >= 1 and half.peak < same.peak and half.largest_change_rpm == same.peak_rpm
+    limits = RELATIVE_RANGES["backlash_per_module"]
+    assert limits.typical_low <= half.backlash_modules < double.backlash_modules <= limits.typical_high
+    changed = np.abs(sweeps[b / 2].dynamic_factor - base.dynamic_factor) > 1e-6
+    assert np.all(base.separated[changed])
+    k = np.isin(CHAPTER_GRID, (1000, 3000))
+    np.testing.assert_array_equal(sweeps[b / 2].dynamic_factor[k], base.dynamic_factor[k])
+    with pytest.raises(ValueError, match="reference"):
+        backlash_effect(sweeps, 3 * b, module)
