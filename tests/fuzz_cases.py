@@ -22,7 +22,11 @@ an ``expect`` field:
 
 Cases run in-process (``gearlib.cli.main``) in a few worker processes, so
 gearlib is imported once per worker rather than once per case; a case over
-the time limit has its worker killed and replaced.  Each worker limits its
+the time limit has its worker killed and replaced.  The limit is the CPU time the
+worker spends on the case (a case that works too long, whatever else runs on the
+machine), with four times as much wall time as a backstop for a case that blocks
+without working; on a busy machine a wall-clock limit failed cases that took 1-2 s
+of CPU.  Each worker limits its
 address space, so a case that tries to allocate many gigabytes ends in a
 ``MemoryError`` (graded "traceback") rather than exhausting the machine.
 
@@ -1392,6 +1396,22 @@ class _Slot:
     dead: bool = False
     index: int | None = None
     started: float = 0.0
+    cpu_started: float = 0.0
+
+
+WALL_LIMIT_FACTOR = 4.0
+"""A case may take this many times the time limit in wall time (the limit itself is CPU time)."""
+
+
+def _cpu_seconds(process) -> float:
+    """User and system CPU time the process has used so far [s] (0 where it cannot be read: the wall backstop holds)."""
+    try:
+        import psutil
+
+        times = psutil.Process(process.pid).cpu_times()
+        return times.user + times.system
+    except Exception:  # no psutil, or the process has ended
+        return 0.0
 
 
 class _Pool:
@@ -1447,6 +1467,7 @@ class _Pool:
             for slot in self.slots:
                 if slot.ready and slot.index is None and pending:
                     slot.index, slot.started = pending.pop(), time.monotonic()
+                    slot.cpu_started = _cpu_seconds(slot.process)
                     case = cases[slot.index]
                     slot.conn.send((slot.index, case.content, case.args))
             readable = multiprocessing.connection.wait([s.conn for s in self.slots], timeout=self._wait())
@@ -1462,9 +1483,9 @@ class _Pool:
         return results
 
     def _wait(self) -> float:
-        """Seconds until the first running case reaches the time limit (at most 1 s)."""
-        deadlines = [s.started + self.time_limit for s in self.slots if s.index is not None]
-        return max(0.0, min([time.monotonic() + 1.0, *deadlines]) - time.monotonic())
+        """Seconds until the next look at the running cases: at most 0.25 s while one runs (its CPU time is read then), else 1 s."""
+        running = any(s.index is not None for s in self.slots)
+        return 0.25 if running else 1.0
 
     def _poll(self, slot: _Slot, readable: bool) -> tuple[int, Run] | None:
         """The (index, run) a worker finished, if any; marks it ready or dead."""
@@ -1481,7 +1502,8 @@ class _Pool:
                 index, slot.index = slot.index, None
                 return index, message
             slot.dead = True
-        elif slot.index is not None and elapsed > self.time_limit:
+        elif slot.index is not None and (elapsed > WALL_LIMIT_FACTOR * self.time_limit
+                                         or _cpu_seconds(slot.process) - slot.cpu_started > self.time_limit):
             slot.dead = True
             index, slot.index = slot.index, None
             return index, Run("hang", error=f"over the time limit of {self.time_limit:g} s", seconds=elapsed)
