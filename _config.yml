@@ -71,6 +71,7 @@ sphinx:
       - repository_url
       - no_sphinx_numbers   # book/_ext: numfig stays false (the captions carry the report's numbers)
       - package_constants   # book/_ext: a package documented from its __init__ keeps its rooms' constants and their docstrings
+      - full_size_figures   # book/_ext: each image links to its file, to open full size on a phone (issue 27)
       - sphinx.ext.autodoc
       - sphinx.ext.napoleon
       - sphinx.ext.viewcode
