@@ -18,7 +18,7 @@ scrolling (overflow-x auto or scroll, scrollWidth > clientWidth) and its scroll 
 
 import pytest
 
-from test_book import ALL_WIDGETS_RENDERED, BROWSER_PAGES, SCREENSHOTS, WIDGET_VIEW, builds_players, chromium, served_book  # noqa: F401 (fixtures)
+from test_book import ALL_WIDGETS_RENDERED, BROWSER_PAGES, SCREENSHOTS, WIDGET_VIEW, builds_players  # noqa: F401 (chromium, served_book: conftest)
 
 WIDTHS = (1280, 800, 390)
 PHONE = 390
