@@ -217,6 +217,32 @@ def test_every_axis_label_lies_inside_the_figure(inputs, name):
         plt.close(figure)
 
 
+def test_figure_iii_4_names_its_peaks_in_a_key_not_over_the_curves(inputs):
+    """Figure III.4's peak names, written beside the peaks, lay over the curves and each other (issue 27). Each
+    named peak gets a numbered mark just above it (no two marks overlap), and its name goes into the key below
+    the axes, one entry per mark, with its speed and dynamic factor."""
+    import re
+
+    figure = gf.figure_dynamic_factor(inputs["sweep"], inputs["system"].modal().critical_speeds)
+    try:
+        figure.canvas.draw()
+        renderer = figure.canvas.get_renderer()
+        ax = figure.axes[0]
+        marks = [t for t in ax.texts if re.fullmatch(r"\d+", t.get_text())]
+        assert marks, "no numbered peak"
+        assert all(len(t.get_text()) <= 2 for t in ax.texts if not t.get_text().startswith("critical")), \
+            [t.get_text() for t in ax.texts]
+        boxes = [t.get_window_extent(renderer) for t in marks]
+        overlapping = [(a.get_text(), b.get_text()) for i, a in enumerate(marks) for j, b in enumerate(marks)
+                       if i < j and boxes[i].overlaps(boxes[j])]
+        assert not overlapping, overlapping
+        (key,) = figure.legends
+        entries = [t.get_text() for t in key.get_texts() if " rpm, DF " in t.get_text()]
+        assert len(entries) == len(marks), (entries, [t.get_text() for t in marks])
+    finally:
+        plt.close(figure)
+
+
 def test_response_map_has_a_few_bands_and_a_colour_bar(inputs):
     """Figure III.6: twelve line contours piled up at the jump between the branches (issue 27). The map is filled,
     with a colour bar; its band edges are at least a tenth of the surface's range apart, and none lies on the

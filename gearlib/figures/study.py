@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import matplotlib.pyplot as plt
 import numpy as np
+from matplotlib.lines import Line2D
 from matplotlib.figure import Figure
 
 from ..study.results import figure_peaks
@@ -154,6 +155,7 @@ def figure_dynamic_factor(sweep, critical_speeds=None, label: str = "gearlib", c
     fig, ax = plt.subplots(figsize=(8, 5.4 if compare else 4.6), layout="constrained")
     series = [(label, sweep, critical_speeds, ("C0", "C1"), "-", 1)] + [
         (name, other, speeds, (f"C{2 * k + 2}", f"C{2 * k + 3}"), "-.", -1) for k, (name, (other, speeds)) in enumerate((compare or {}).items())]
+    keyed = []  # (handle, text) of each numbered peak
     for k, (name, result, speeds, (color, down_color), style, side) in enumerate(series):
         draw_branches(ax, result, color=color, label=name, lw=2 if k == 0 else 1.4, separation=k == 0, down_color=down_color, ls=style)
         if speeds is not None:  # each peak named from the data: mode, harmonic of the mesh frequency, branch
@@ -162,14 +164,15 @@ def figure_dynamic_factor(sweep, critical_speeds=None, label: str = "gearlib", c
             annotated = [(p.speed_rpm, p.dynamic_factor, f"{p.kind} peak\n{p.speed_rpm:.0f} rpm, DF {p.dynamic_factor:.2f}")
                          for p in result.peaks if p.kind in ("main", "parametric")]
         for peak_speed, peak_factor, text in annotated:
-            ax.annotate(
-                text,
-                # the first system's labels above and to the right of its peaks, the others' below and to the
-                # left: two systems' peaks at nearby speeds would otherwise put their labels on each other
-                (peak_speed, peak_factor), xytext=(12 * side, 8 if side > 0 else -10), textcoords="offset points",
-                fontsize=FONT_SMALL, ha="left" if side > 0 else "right", va="bottom" if side > 0 else "top", color="k" if k == 0 else color,
-                arrowprops=dict(arrowstyle="-", color="0.4" if k == 0 else color),
-            )
+            # a small numbered mark on the peak, its name in the key below the axes: names written beside the
+            # peaks lay over the curves and over each other (issue 27)
+            number = len(keyed) + 1
+            mark_color = "k" if k == 0 else color
+            ax.annotate(str(number), (peak_speed, peak_factor), xytext=(0, 5), textcoords="offset points", ha="center", va="bottom",
+                        fontsize=FONT_SMALL, color=mark_color,
+                        bbox=dict(boxstyle="circle,pad=0.12", fc="white", ec=mark_color, lw=0.7))
+            keyed.append((Line2D([], [], ls="none", marker=f"${number}$", color=mark_color, markersize=7),
+                          f"{peak_speed:.0f} rpm, DF {peak_factor:.2f}: {text.splitlines()[0]}"))
         if speeds is not None:
             for n in speeds:
                 if result.speed_rpm.min() <= n <= result.speed_rpm.max():
@@ -179,8 +182,10 @@ def figure_dynamic_factor(sweep, critical_speeds=None, label: str = "gearlib", c
     ax.set_xlabel("pinion speed [rpm]")
     ax.set_ylabel("dynamic factor (dynamic / static load)")
     ax.set_ylim(bottom=0, top=max(float(np.nanmax(result.dynamic_factor)) for _, result, *_ in series) * 1.25)
-    if compare:  # below the axes: inside, it would cover the curves or the annotations
-        fig.legend(*ax.get_legend_handles_labels(), fontsize=FONT_SMALL, loc="outside lower center", ncol=2)
+    handles, labels = ax.get_legend_handles_labels()
+    if compare or keyed:  # below the axes: inside, it would cover the curves; the numbered peaks' names with it
+        fig.legend(handles + [h for h, _ in keyed], labels + [t for _, t in keyed], fontsize=FONT_SMALL, loc="outside lower center",
+                   ncol=1 if keyed and not compare else 2)
     else:
         ax.legend(fontsize=FONT_SMALL, loc="upper right")
     fig.suptitle(title or "Figure III.4 (reproduced): dynamic load response against speed", fontsize=11)
