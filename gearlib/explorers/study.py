@@ -52,20 +52,6 @@ def parameter_label(parameter: str, value: float) -> str:
     return f"{name} {number}" + (f" {unit}" if unit else "")
 
 
-def _prominences(values: np.ndarray, indices) -> np.ndarray:
-    """The prominence of each maximum ``values[i]`` for ``i`` in ``indices`` (the definition of
-    :func:`gearlib.study.prominent_maxima`: the height above the higher of the lowest points between it and
-    the nearest higher sample on each side, or the end). [same as values]"""
-    out = []
-    for peak in indices:
-        higher_left = np.flatnonzero(values[:peak] > values[peak])
-        higher_right = np.flatnonzero(values[peak + 1:] > values[peak])
-        left = values[(higher_left[-1] + 1 if higher_left.size else 0):peak + 1].min()
-        right = values[peak:(peak + 1 + higher_right[0] if higher_right.size else values.size)].min()
-        out.append(values[peak] - max(left, right))
-    return np.array(out, dtype=float)
-
-
 def _first_of(candidates, height, prominence, speed, near, tolerance):
     """The candidate (an index) with the largest height; within ``tolerance`` of it, the most prominent; within
     ``tolerance`` of that, the nearest to the speed ``near``."""
@@ -112,7 +98,7 @@ def readout_peaks(sweep, tolerance: float = PEAK_TIE_TOLERANCE, prominence: floa
         ``{"main": Peak or None, "parametric": Peak or None}``
         (:class:`gearlib.study.Peak`).
     """
-    from ..study import Peak, prominent_maxima
+    from ..study import Peak, peak_prominence, prominent_maxima
 
     keep = np.asarray(sweep.attracting, dtype=bool) & np.isfinite(sweep.dynamic_factor)
     order = np.argsort(sweep.speed_rpm[keep], kind="stable")
@@ -124,7 +110,7 @@ def readout_peaks(sweep, tolerance: float = PEAK_TIE_TOLERANCE, prominence: floa
     maxima = prominent_maxima(padded, prominence)
     if maxima.size == 0:
         return found
-    prominences = dict(zip((maxima - 1).tolist(), _prominences(padded, maxima)))
+    prominences = {int(m) - 1: peak_prominence(padded, int(m)) for m in maxima}
     candidates = list(prominences)
     main = _first_of(candidates, height, prominences, speed, -np.inf, tolerance)
     found["main"] = Peak(float(speed[main]), float(height[main]), "main")

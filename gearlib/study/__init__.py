@@ -36,8 +36,7 @@ the room that reads it: assign or monkeypatch it there
 """
 
 from .results import (COEXISTENCE_TOLERANCE, ENVELOPE_FIELDS, Jump, NamedPeak, Peak, SweepResult, figure_peaks, find_resonance_peaks,
-                      name_peaks,
-                      prominent_maxima)
+                      name_peaks, peak_prominence, prominent_maxima)
 from .branches import (CARRY_PERIODS, CARRY_SPACING, CONTINUATION_DISTANCE, CONTINUATION_RELATIVE, CONTINUATION_TARGET, JOIN_STEP,
                        LANDING_LATTICE, LANDING_OFFSET, MAX_CONTINUATION_STEPS, MAX_JUMPS, MIN_CONTINUATION_STEP)
 from .seeded import (RECORDED_ENVELOPE_TOLERANCE, SAME_ORBIT_DISTANCE, SEARCH_DOMAIN, SEARCH_REACH, SEED_AMPLITUDES, SEED_FLIGHT_AMPLITUDE,
@@ -60,6 +59,7 @@ __all__ = [
     "COEXISTENCE_TOLERANCE",
     "SweepResult",
     "prominent_maxima",
+    "peak_prominence",
     "find_resonance_peaks",
     "contact_losses",
     "branch_table",

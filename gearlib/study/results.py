@@ -29,6 +29,7 @@ __all__ = [
     "COEXISTENCE_TOLERANCE",
     "SweepResult",
     "prominent_maxima",
+    "peak_prominence",
     "find_resonance_peaks",
     "one_way_result",
     "two_way_result",
@@ -421,15 +422,37 @@ def prominent_maxima(values, prominence: float) -> np.ndarray:
                 ahead += 1
             if x[ahead] < x[i]:
                 peak = (i + ahead - 1) // 2
-                higher_left = np.flatnonzero(x[:peak] > x[peak])
-                higher_right = np.flatnonzero(x[peak + 1:] > x[peak])
-                left = x[(higher_left[-1] + 1 if higher_left.size else 0):peak + 1].min()
-                right = x[peak:(peak + 1 + higher_right[0] if higher_right.size else x.size)].min()
-                if x[peak] - max(left, right) >= prominence:
+                if peak_prominence(x, peak) >= prominence:
                     kept.append(peak)
                 i = ahead
         i += 1
     return np.array(kept, dtype=int)
+
+
+def peak_prominence(values, peak: int) -> float:
+    """The prominence of the maximum ``values[peak]`` (as :func:`prominent_maxima` measures it).
+
+    Its height above the higher of the two lowest points between it and the
+    nearest higher sample on each side (or the end of the array).
+
+    Parameters
+    ----------
+    values : array_like, shape (n,)
+        The samples; ``-inf`` is allowed. [any]
+    peak : int
+        Index of a local maximum.
+
+    Returns
+    -------
+    float
+        The prominence. [same as values]
+    """
+    x = np.asarray(values, dtype=float)
+    higher_left = np.flatnonzero(x[:peak] > x[peak])
+    higher_right = np.flatnonzero(x[peak + 1:] > x[peak])
+    left = x[(higher_left[-1] + 1 if higher_left.size else 0):peak + 1].min()
+    right = x[peak:(peak + 1 + higher_right[0] if higher_right.size else x.size)].min()
+    return float(x[peak] - max(left, right))
 
 
 def find_resonance_peaks(speed_rpm, dynamic_factor, prominence: float = 0.02) -> list[Peak]:
