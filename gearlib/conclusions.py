@@ -182,7 +182,7 @@ def remark_7(case, sweep: SweepResult) -> Verdict:
     pts = case.pair.line_of_action_points
     roll = sweep.tooth_roll_angle * rb
     j = int(np.argmax(sweep.tooth_load[k]))
-    near_tip = roll[j] > pts["C"] + 0.5 * (pts["D"] - pts["C"]) or roll[j] < pts["A"] + 0.5 * (pts["B"] - pts["A"])
+    near_tip = _near_tip(roll[j], pts)
     degrees = np.degrees(np.array([roll[j], pts["A"], pts["B"], pts["C"], pts["D"]]) / rb)
     return Verdict("7", bool(near_tip),
                    f"at the envelope's peak ({sweep.speed_rpm[k]:.0f} rpm) the largest tooth load is at {degrees[0]:.1f} deg "
