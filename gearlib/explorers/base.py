@@ -387,7 +387,7 @@ class Explorer:
             panel = ax.get_title() or name
             for k, line in enumerate(line for line in ax.get_lines() if line.get_visible()):  # (not a drawing's unused lines)
                 x, y = (np.asarray(v, dtype=float) for v in line.get_data())
-                if x.size == 0 or not line.get_visible():  # (a curve an explorer that draws in place keeps hidden)
+                if x.size == 0:
                     continue
                 if x.shape == y.shape:  # no row for a NaN point that only separates two pieces of one line
                     piece = ~(np.isnan(x) & np.isnan(y))
